@@ -1,0 +1,221 @@
+use crate::args::Args;
+use gelenk_model::{file::FileDocument, Document, LoadError};
+use gelenk_pose::Instance;
+use gelenk_render::{gpu::Offscreen, setup_bounds, Camera, DrawList, RenderError};
+use std::path::Path;
+
+pub const USAGE: &str = "\
+usage:
+  gelenk validate FILE.gelenk
+  gelenk pose FILE.gelenk [--animation NAME] [--time SECONDS] [--json]
+  gelenk render FILE.gelenk [--animation NAME] [--time SECONDS] [--width W] [--height H]
+                [--background transparent|RRGGBB] -o OUT.png
+  gelenk pack PROJECT.json -o OUT.gelenk   (images are read from images/NAME.png beside the JSON)";
+
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error("{0}")]
+    Usage(String),
+    #[error("{path}: {source}")]
+    Load { path: String, source: LoadError },
+    #[error("{path}: {message}")]
+    Io { path: String, message: String },
+    #[error("{0}")]
+    Render(#[from] RenderError),
+    #[error("{0}")]
+    Input(String),
+}
+
+pub fn run(argv: &[String]) -> Result<(), CliError> {
+    let (command, rest) = argv
+        .split_first()
+        .ok_or_else(|| CliError::Usage("no command given".into()))?;
+    match command.as_str() {
+        "validate" => validate(&Args::parse(rest, &[], &[])?),
+        "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json"])?),
+        "render" => render(&Args::parse(
+            rest,
+            &["--animation", "--time", "--width", "--height", "--background", "-o"],
+            &[],
+        )?),
+        "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
+        "help" | "--help" | "-h" => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        other => Err(CliError::Usage(format!("unknown command '{other}'"))),
+    }
+}
+
+fn read(path: &str) -> Result<Vec<u8>, CliError> {
+    std::fs::read(path).map_err(|e| CliError::Io {
+        path: path.into(),
+        message: e.to_string(),
+    })
+}
+
+fn write(path: &str, bytes: &[u8]) -> Result<(), CliError> {
+    std::fs::write(path, bytes).map_err(|e| CliError::Io {
+        path: path.into(),
+        message: e.to_string(),
+    })
+}
+
+fn load(path: &str) -> Result<Document, CliError> {
+    Document::load(&read(path)?).map_err(|source| CliError::Load {
+        path: path.into(),
+        source,
+    })
+}
+
+fn validate(args: &Args) -> Result<(), CliError> {
+    let path = args.input()?;
+    let doc = load(path)?;
+    println!(
+        "{path}: ok ({} bones, {} slots, {} images, {} animations)",
+        doc.bones.len(),
+        doc.slots.len(),
+        doc.images.len(),
+        doc.animations.len()
+    );
+    Ok(())
+}
+
+/// Loads the file and poses it at `--animation` / `--time` (setup pose without them).
+fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
+    let doc = load(args.input()?)?;
+    let mut instance = Instance::new(&doc);
+    if let Some(name) = args.get("--animation") {
+        if !instance.set_animation(&doc, Some(name), true) {
+            let known: Vec<&str> = doc.animations.iter().map(|a| a.name.as_str()).collect();
+            return Err(CliError::Input(format!(
+                "no animation named '{name}' (the file has: {})",
+                if known.is_empty() { "none".into() } else { known.join(", ") }
+            )));
+        }
+    }
+    let time: f32 = args.number("--time", 0.0)?;
+    if !time.is_finite() {
+        return Err(CliError::Usage("--time must be a finite number".into()));
+    }
+    instance.set_time(time);
+    instance.update(&doc);
+    Ok((doc, instance))
+}
+
+fn pose(args: &Args) -> Result<(), CliError> {
+    let (doc, instance) = posed(args)?;
+    if args.flag("--json") {
+        let bones: Vec<serde_json::Value> = doc
+            .bones
+            .iter()
+            .zip(instance.world_transforms())
+            .map(|(bone, w)| {
+                serde_json::json!({
+                    "name": bone.name, "a": w.a, "b": w.b, "c": w.c, "d": w.d, "x": w.x, "y": w.y
+                })
+            })
+            .collect();
+        let out = serde_json::json!({
+            "animation": args.get("--animation"),
+            "time": instance.time(),
+            "bones": bones,
+        });
+        println!("{out:#}");
+    } else {
+        println!(
+            "{:<24} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}",
+            "bone", "a", "b", "c", "d", "x", "y"
+        );
+        for (bone, w) in doc.bones.iter().zip(instance.world_transforms()) {
+            println!(
+                "{:<24} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>10.3} {:>10.3}",
+                bone.name, w.a, w.b, w.c, w.d, w.x, w.y
+            );
+        }
+    }
+    Ok(())
+}
+
+fn parse_background(text: Option<&str>) -> Result<[f64; 4], CliError> {
+    let Some(text) = text.filter(|t| *t != "transparent") else {
+        return Ok([0.0; 4]);
+    };
+    let hex = text.trim_start_matches('#');
+    let value = u32::from_str_radix(hex, 16)
+        .ok()
+        .filter(|_| hex.len() == 6)
+        .ok_or_else(|| {
+            CliError::Usage(format!(
+                "--background expects 'transparent' or RRGGBB, got '{text}'"
+            ))
+        })?;
+    let channel = |shift: u32| f64::from((value >> shift) & 0xff) / 255.0;
+    Ok([channel(16), channel(8), channel(0), 1.0])
+}
+
+fn render(args: &Args) -> Result<(), CliError> {
+    let out = args
+        .get("-o")
+        .ok_or_else(|| CliError::Usage("render needs -o OUT.png".into()))?;
+    let width: u32 = args.number("--width", 512)?;
+    let height: u32 = args.number("--height", 512)?;
+    if !(1..=8192).contains(&width) || !(1..=8192).contains(&height) {
+        return Err(CliError::Usage(
+            "--width and --height must be between 1 and 8192".into(),
+        ));
+    }
+    let background = parse_background(args.get("--background"))?;
+    let (doc, instance) = posed(args)?;
+    let png = render_png(&doc, &instance, width, height, background)?;
+    write(out, &png)
+}
+
+/// Renders an instance framed on the document's setup pose, as a PNG.
+pub fn render_png(
+    doc: &Document,
+    instance: &Instance,
+    width: u32,
+    height: u32,
+    background: [f64; 4],
+) -> Result<Vec<u8>, CliError> {
+    let mut offscreen = Offscreen::new(width, height)?;
+    offscreen.renderer_mut().set_images(&doc.images);
+    let mut list = DrawList::new();
+    list.build(doc, instance);
+    let padding = width.min(height) as f32 * 0.08;
+    let camera = Camera::fit(&setup_bounds(doc), width, height, padding);
+    let pixels = offscreen.render(&list, &camera, background)?;
+    Ok(gelenk_render::encode_png(width, height, &pixels)?)
+}
+
+fn pack(args: &Args) -> Result<(), CliError> {
+    let input = args.input()?;
+    let out = args
+        .get("-o")
+        .ok_or_else(|| CliError::Usage("pack needs -o OUT.gelenk".into()))?;
+    let json = read(input)?;
+    let file: FileDocument = serde_json::from_slice(&json).map_err(|e| CliError::Load {
+        path: input.into(),
+        source: LoadError::Json(e.to_string()),
+    })?;
+    let dir = Path::new(input).parent().unwrap_or(Path::new("."));
+    let pngs = file
+        .images
+        .iter()
+        .map(|img| read(&dir.join("images").join(format!("{}.png", img.name)).to_string_lossy()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let png_refs: Vec<&[u8]> = pngs.iter().map(Vec::as_slice).collect();
+    let bytes = Document::pack_file(&file, &png_refs).map_err(|source| CliError::Load {
+        path: input.into(),
+        source,
+    })?;
+    // Refuse to write a file that would not load.
+    Document::load(&bytes).map_err(|source| CliError::Load {
+        path: input.into(),
+        source,
+    })?;
+    write(out, &bytes)?;
+    println!("{out}: {} bytes", bytes.len());
+    Ok(())
+}

@@ -1,0 +1,23 @@
+//! The Gelenk document: setup data (skeleton, slots, skins, images, animations),
+//! the `.gelenk` container format, and validation.
+//!
+//! Two layers: [`file`] holds the serde shapes that are written to disk (bones refer
+//! to each other by name, as artists read them), and [`Document`] is the validated,
+//! index-resolved form every other crate works with.
+
+mod container;
+mod document;
+mod error;
+pub mod file;
+mod image_asset;
+
+pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
+pub use document::{
+    Animation, Attachment, Bone, BoneTimeline, Document, RegionAttachment, Skin, Slot, Transform,
+    ValueKey, VectorKey,
+};
+pub use error::LoadError;
+pub use image_asset::{ImageAsset, MAX_IMAGE_SIDE};
+
+/// Current version of the JSON document inside a `.gelenk` file.
+pub const FORMAT_VERSION: u32 = 1;

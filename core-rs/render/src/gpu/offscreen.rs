@@ -1,0 +1,133 @@
+use super::Renderer;
+use crate::{Camera, DrawList, RenderError};
+
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// Headless rendering into memory, on whatever native adapter exists (software
+/// Vulkan is enough).
+pub struct Offscreen {
+    renderer: Renderer,
+    target: wgpu::Texture,
+    backend: wgpu::Backend,
+    adapter_name: String,
+}
+
+impl Offscreen {
+    pub fn new(width: u32, height: u32) -> Result<Self, RenderError> {
+        pollster::block_on(Self::open(width.max(1), height.max(1)))
+    }
+
+    async fn open(width: u32, height: u32) -> Result<Self, RenderError> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions::default())
+            .await
+            .map_err(|e| {
+                RenderError::NoAdapter(format!(
+                    "{e}; on Linux without a GPU install software Vulkan: apt-get install mesa-vulkan-drivers libvulkan1"
+                ))
+            })?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("gelenk offscreen"),
+                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                    .using_resolution(adapter.limits()),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let target = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("offscreen target"),
+            size: wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: FORMAT,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let info = adapter.get_info();
+        Ok(Self {
+            renderer: Renderer::new(device, queue, FORMAT),
+            target,
+            backend: info.backend,
+            adapter_name: info.name,
+        })
+    }
+
+    pub fn renderer_mut(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    /// "llvmpipe (Vulkan)" and the like.
+    pub fn adapter_description(&self) -> String {
+        format!("{} ({})", self.adapter_name, super::backend_name(self.backend))
+    }
+
+    /// Renders and reads the frame back: premultiplied RGBA8, rows top to bottom.
+    pub fn render(
+        &mut self,
+        list: &DrawList,
+        camera: &Camera,
+        clear: [f64; 4],
+    ) -> Result<Vec<u8>, RenderError> {
+        let (width, height) = (self.target.width(), self.target.height());
+        let device = self.renderer.device().clone();
+        let view = self
+            .target
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let row = width * 4;
+        let padded_row = row.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder =
+            device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        self.renderer
+            .encode(&mut encoder, &view, list, camera, clear)?;
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.target,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row),
+                    rows_per_image: Some(height),
+                },
+            },
+            self.target.size(),
+        );
+        self.renderer.queue().submit([encoder.finish()]);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        readback.map_async(wgpu::MapMode::Read, .., move |result| {
+            let _ = sender.send(result);
+        });
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        receiver
+            .recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mapped = readback
+            .get_mapped_range(..)
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mut pixels = Vec::with_capacity((row * height) as usize);
+        for line in mapped.chunks_exact(padded_row as usize) {
+            pixels.extend_from_slice(&line[..row as usize]);
+        }
+        Ok(pixels)
+    }
+}

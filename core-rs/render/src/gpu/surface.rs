@@ -1,0 +1,119 @@
+use super::Renderer;
+use crate::{Camera, DrawList, RenderError};
+
+/// Draws into a presentable surface: a browser canvas (WebGPU or WebGL2) or a window.
+pub struct SurfaceRenderer {
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    renderer: Renderer,
+    backend: wgpu::Backend,
+}
+
+impl SurfaceRenderer {
+    /// Opens a device that can present to `surface` and configures it at `width × height`.
+    pub async fn new(
+        instance: &wgpu::Instance,
+        surface: wgpu::Surface<'static>,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, RenderError> {
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                compatible_surface: Some(&surface),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("gelenk"),
+                // What we use fits WebGL2's limits, so ask for no more.
+                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                    .using_resolution(adapter.limits()),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let mut config = surface
+            .get_default_config(&adapter, width.max(1), height.max(1))
+            .ok_or_else(|| RenderError::Surface("the adapter cannot present to it".into()))?;
+        let caps = surface.get_capabilities(&adapter);
+        // Blend in the images' own (gamma) space as 2D tools do: prefer a non-sRGB target.
+        if let Some(format) = caps.formats.iter().find(|f| !f.is_srgb()) {
+            config.format = *format;
+        }
+        // Premultiplied output composites correctly over the page behind the canvas.
+        if caps
+            .alpha_modes
+            .contains(&wgpu::CompositeAlphaMode::PreMultiplied)
+        {
+            config.alpha_mode = wgpu::CompositeAlphaMode::PreMultiplied;
+        }
+        surface.configure(&device, &config);
+        let renderer = Renderer::new(device, queue, config.format);
+        Ok(Self {
+            surface,
+            config,
+            renderer,
+            backend: adapter.get_info().backend,
+        })
+    }
+
+    pub fn backend(&self) -> wgpu::Backend {
+        self.backend
+    }
+
+    pub fn renderer_mut(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    pub fn size(&self) -> (u32, u32) {
+        (self.config.width, self.config.height)
+    }
+
+    /// Reconfigures the surface only when the size really changed.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        let (width, height) = (width.max(1), height.max(1));
+        if (width, height) != (self.config.width, self.config.height) {
+            self.config.width = width;
+            self.config.height = height;
+            self.surface.configure(self.renderer.device(), &self.config);
+        }
+    }
+
+    /// Draws one frame and presents it. A frame the surface cannot give (occluded,
+    /// timed out) is skipped; an outdated surface is reconfigured for the next frame.
+    pub fn render(
+        &mut self,
+        list: &DrawList,
+        camera: &Camera,
+        clear: [f64; 4],
+    ) -> Result<(), RenderError> {
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(self.renderer.device(), &self.config);
+                return Ok(());
+            }
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(())
+            }
+            wgpu::CurrentSurfaceTexture::Validation => {
+                return Err(RenderError::Surface("the surface failed validation".into()))
+            }
+        };
+        let view = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = self
+            .renderer
+            .device()
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        self.renderer
+            .encode(&mut encoder, &view, list, camera, clear)?;
+        self.renderer.queue().submit([encoder.finish()]);
+        self.renderer.queue().present(frame);
+        Ok(())
+    }
+}

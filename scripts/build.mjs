@@ -1,0 +1,9 @@
+// `npm run build`: everything for production into each package's dist/.
+import { buildEditor, buildTypeScript, buildWasm, ensureNpm, ensureRustTools } from "./lib.mjs";
+
+ensureRustTools();
+ensureNpm();
+buildWasm();
+buildTypeScript();
+buildEditor();
+console.log("\nbuilt: web/core/pkg (wasm), web/core/dist, web/player/dist, web/editor/dist");

@@ -1,0 +1,121 @@
+// Shared helpers for the project's scripts: run commands, install what is missing,
+// build the pieces. Only Node built-ins, so it works before `npm install`.
+import { spawnSync } from "node:child_process";
+import { existsSync, mkdirSync, readFileSync, statSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+export const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+export const coreRs = join(root, "core-rs");
+export const cargoTarget = join(coreRs, "target");
+export const wasmTriple = "wasm32-unknown-unknown";
+/** The wasm builds: the default WebGPU one and the lazily loaded WebGL2 fallback. */
+export const flavors = [
+  { name: "webgpu", features: ["--features", "webgpu"] },
+  { name: "webgl", features: ["--no-default-features", "--features", "webgl"] },
+];
+
+const cargoBin = join(process.env.CARGO_HOME ?? join(process.env.HOME ?? "/root", ".cargo"), "bin");
+const env = { ...process.env, PATH: `${cargoBin}:${join(root, "node_modules", ".bin")}:${process.env.PATH}` };
+
+/** Runs a command with inherited output; throws with the command line when it fails. */
+export function run(cmd, args, options = {}) {
+  const result = spawnSync(cmd, args, { stdio: "inherit", cwd: root, env, ...options });
+  if (result.error) throw new Error(`${cmd}: ${result.error.message}`);
+  if (result.status !== 0) throw new Error(`\`${[cmd, ...args].join(" ")}\` exited with ${result.status}`);
+}
+
+/** Runs a command and returns its stdout, or undefined when it cannot run or fails. */
+export function output(cmd, args, options = {}) {
+  const result = spawnSync(cmd, args, { encoding: "utf8", cwd: root, env, ...options });
+  return result.status === 0 ? result.stdout : undefined;
+}
+
+export function step(title) {
+  console.log(`\n\x1b[1m▶ ${title}\x1b[0m`);
+}
+
+/** The wasm-bindgen version pinned in Cargo.lock; the CLI must match it exactly. */
+function lockedWasmBindgen() {
+  const lock = readFileSync(join(coreRs, "Cargo.lock"), "utf8");
+  const match = lock.match(/name = "wasm-bindgen"\nversion = "([^"]+)"/);
+  if (!match) throw new Error("Cargo.lock has no wasm-bindgen entry");
+  return match[1];
+}
+
+/** The Rust wasm target and the wasm-bindgen CLI of the locked version. */
+export function ensureRustTools() {
+  if (!output("cargo", ["--version"])) {
+    throw new Error("Rust is missing: install it with rustup (https://rustup.rs), then rerun");
+  }
+  if (!(output("rustup", ["target", "list", "--installed"]) ?? "").includes(wasmTriple)) {
+    step(`installing the Rust target ${wasmTriple}`);
+    run("rustup", ["target", "add", wasmTriple]);
+  }
+  const version = lockedWasmBindgen();
+  if (!(output("wasm-bindgen", ["--version"]) ?? "").includes(version)) {
+    step(`installing wasm-bindgen-cli ${version} (a few minutes, once)`);
+    // Not --locked: the CLI's own lockfile names a crate version the registry lacks.
+    run("cargo", ["install", "wasm-bindgen-cli", "--version", version]);
+  }
+}
+
+/** npm packages, when node_modules is missing or older than the lockfile. */
+export function ensureNpm() {
+  const marker = join(root, "node_modules", ".package-lock.json");
+  const lock = join(root, "package-lock.json");
+  const stale = !existsSync(marker) || (existsSync(lock) && statSync(lock).mtimeMs > statSync(marker).mtimeMs);
+  if (stale) {
+    step("installing npm packages");
+    run("npm", existsSync(lock) ? ["ci", "--no-audit", "--no-fund"] : ["install", "--no-audit", "--no-fund"]);
+  }
+}
+
+/** Debian packages the tests need: Chromium for Playwright, software Vulkan for wgpu. */
+export function ensureSystemPackages() {
+  const wanted = ["chromium", "mesa-vulkan-drivers", "libvulkan1"];
+  const missing = wanted.filter((p) => !(output("dpkg-query", ["-W", "-f=${Status}", p]) ?? "").includes("ok installed"));
+  if (missing.length === 0) return;
+  if (process.getuid?.() !== 0 || !output("apt-get", ["--version"])) {
+    throw new Error(`missing system packages: ${missing.join(", ")}; install them (Debian: apt-get install ${missing.join(" ")})`);
+  }
+  step(`installing ${missing.join(", ")} with apt-get`);
+  run("apt-get", ["update", "-q"]);
+  run("apt-get", ["install", "-y", "-q", "--no-install-recommends", ...missing], {
+    env: { ...env, DEBIAN_FRONTEND: "noninteractive" },
+  });
+}
+
+/** Builds both wasm flavors into web/core/pkg/<flavor>/ (optimized with wasm-opt). */
+export function buildWasm() {
+  for (const flavor of flavors) {
+    step(`building the wasm core (${flavor.name})`);
+    run("cargo", ["build", "--release", "--target", wasmTriple, "-p", "gelenk-wasm", ...flavor.features], { cwd: coreRs });
+    const out = join(root, "web", "core", "pkg", flavor.name);
+    mkdirSync(out, { recursive: true });
+    const built = join(cargoTarget, wasmTriple, "release", "gelenk_wasm.wasm");
+    run("wasm-bindgen", ["--target", "web", "--out-dir", out, "--out-name", "gelenk", built]);
+    const wasm = join(out, "gelenk_bg.wasm");
+    // The features rustc enables by default for wasm32; wasm-opt must accept them.
+    const features = [
+      "--enable-bulk-memory",
+      "--enable-mutable-globals",
+      "--enable-nontrapping-float-to-int",
+      "--enable-sign-ext",
+      "--enable-reference-types",
+      "--enable-multivalue",
+    ];
+    run("wasm-opt", ["-Oz", ...features, wasm, "-o", wasm]);
+  }
+}
+
+/** TypeScript: type-checks every project and emits web/core and web/player to dist/. */
+export function buildTypeScript() {
+  step("TypeScript (tsc -b)");
+  run("tsc", ["-b"]);
+}
+
+export function buildEditor() {
+  step("building the editor (vite build)");
+  run("vite", ["build", "--config", "web/editor/vite.config.ts"]);
+}

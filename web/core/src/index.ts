@@ -1,0 +1,42 @@
+// Browser entry: picks the wasm build the browser can draw with and loads it.
+import type { Core, CoreApi, Flavor } from "./bindings.js";
+
+export * from "./bindings.js";
+
+/** True when the browser offers a WebGPU adapter (the default build needs one). */
+export async function hasWebGpu(): Promise<boolean> {
+  const gpu = (navigator as Navigator & { gpu?: { requestAdapter(): Promise<unknown> } }).gpu;
+  if (!gpu) return false;
+  try {
+    return (await gpu.requestAdapter()) !== null;
+  } catch {
+    return false;
+  }
+}
+
+const loaded = new Map<Flavor, Promise<Core>>();
+
+/**
+ * Loads the core once per page. Without a flavor it takes WebGPU when the browser has
+ * an adapter and otherwise the WebGL2 build, which is only downloaded in that case.
+ */
+export function loadCore(flavor?: Flavor): Promise<Core> {
+  const pick = flavor ? Promise.resolve(flavor) : hasWebGpu().then((ok): Flavor => (ok ? "webgpu" : "webgl"));
+  return pick.then((f) => {
+    let core = loaded.get(f);
+    if (!core) {
+      core = importFlavor(f);
+      loaded.set(f, core);
+    }
+    return core;
+  });
+}
+
+async function importFlavor(flavor: Flavor): Promise<Core> {
+  // Literal paths, so bundlers see both builds and emit each as its own chunk.
+  const module =
+    flavor === "webgpu" ? await import("../pkg/webgpu/gelenk.js") : await import("../pkg/webgl/gelenk.js");
+  const { memory } = await module.default();
+  const wasm: CoreApi = module;
+  return { flavor, wasm, memory };
+}

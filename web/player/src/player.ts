@@ -1,0 +1,165 @@
+import { type CanvasRenderer, type Character, type Core, type Flavor, loadCore, type Project } from "@gelenk/core";
+import { parseBackground } from "./background.js";
+
+export interface PlayerOptions {
+  /** URL of a .gelenk file. One of `src` or `data` is required. */
+  src?: string;
+  /** The bytes of a .gelenk file. */
+  data?: Uint8Array;
+  /** Animation to play; default: the first in the file (none: the setup pose). */
+  animation?: string;
+  /** Loop the animation; default true. */
+  loop?: boolean;
+  /** Start playing at once; default true. */
+  autoplay?: boolean;
+  /** Playback speed factor; default 1. */
+  speed?: number;
+  /** "transparent" (default), "#rgb" or "#rrggbb". */
+  background?: string;
+  /** CSS pixels kept free around the character; default 16. */
+  padding?: number;
+  /** Force a wasm build ("webgpu" or "webgl"); default: WebGPU when available. */
+  flavor?: Flavor;
+}
+
+/** A rectangle in CSS pixels relative to the canvas's top-left corner. */
+export interface ScreenRect {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** Plays one .gelenk file in a canvas: loads, fits the character, runs the frame loop. */
+export class Player {
+  /** Frames drawn so far. */
+  frames = 0;
+  private playing: boolean;
+  private lastTimestamp: number | undefined;
+  private frameRequest = 0;
+  private readonly resizeObserver: ResizeObserver;
+  private view = { centerX: 0, centerY: 0, pixelsPerUnit: 1 };
+  private disposed = false;
+
+  private constructor(
+    readonly canvas: HTMLCanvasElement,
+    readonly core: Core,
+    readonly project: Project,
+    readonly character: Character,
+    private readonly renderer: CanvasRenderer,
+    private readonly options: Required<Omit<PlayerOptions, "src" | "data" | "flavor" | "animation" | "background">>,
+    private readonly clear: [number, number, number, number],
+  ) {
+    this.playing = options.autoplay;
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(canvas);
+    this.resize();
+    this.frameRequest = requestAnimationFrame(this.frame);
+  }
+
+  static async create(canvas: HTMLCanvasElement, options: PlayerOptions): Promise<Player> {
+    const clear = parseBackground(options.background ?? "transparent");
+    const bytes = options.data ?? (await fetchBytes(options.src));
+    const core = await loadCore(options.flavor);
+    const project = core.wasm.Project.load(bytes);
+    const character = new core.wasm.Character(project);
+    const animation = options.animation ?? project.animationNames()[0];
+    if (animation !== undefined) character.setAnimation(animation, options.loop ?? true);
+    sizeToElement(canvas);
+    const renderer = await core.wasm.CanvasRenderer.create(canvas);
+    renderer.setProject(project);
+    return new Player(canvas, core, project, character, renderer, {
+      loop: options.loop ?? true,
+      autoplay: options.autoplay ?? true,
+      speed: options.speed ?? 1,
+      padding: options.padding ?? 16,
+    }, clear);
+  }
+
+  /** "WebGPU" or "WebGL2/GL". */
+  get backend(): string {
+    return this.renderer.backend;
+  }
+
+  get time(): number {
+    return this.character.time;
+  }
+
+  play(): void {
+    this.playing = true;
+  }
+
+  pause(): void {
+    this.playing = false;
+  }
+
+  seek(seconds: number): void {
+    this.character.setTime(seconds);
+  }
+
+  /** Where the character's setup pose lies on the canvas, in CSS pixels. */
+  characterRect(): ScreenRect {
+    const [minX, minY, maxX, maxY] = this.project.setupBounds();
+    const dpr = this.canvas.width / Math.max(1, this.canvas.clientWidth);
+    const toCss = (x: number, y: number) => [
+      (this.canvas.width / 2 + (x - this.view.centerX) * this.view.pixelsPerUnit) / dpr,
+      (this.canvas.height / 2 - (y - this.view.centerY) * this.view.pixelsPerUnit) / dpr,
+    ];
+    const [left, top] = toCss(minX, maxY);
+    const [right, bottom] = toCss(maxX, minY);
+    return { x: left, y: top, width: right - left, height: bottom - top };
+  }
+
+  /** Stops the loop and frees the wasm objects; the player cannot be used afterwards. */
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    cancelAnimationFrame(this.frameRequest);
+    this.resizeObserver.disconnect();
+    this.renderer.free();
+    this.character.free();
+    this.project.free();
+  }
+
+  private resize(): void {
+    sizeToElement(this.canvas);
+    this.renderer.resize(this.canvas.width, this.canvas.height);
+    const [minX, minY, maxX, maxY] = this.project.setupBounds();
+    const dpr = window.devicePixelRatio || 1;
+    const pad = this.options.padding * dpr;
+    const fit = Math.min(
+      (this.canvas.width - 2 * pad) / Math.max(1e-6, maxX - minX),
+      (this.canvas.height - 2 * pad) / Math.max(1e-6, maxY - minY),
+    );
+    this.view = { centerX: (minX + maxX) / 2, centerY: (minY + maxY) / 2, pixelsPerUnit: Math.max(1e-6, fit) };
+  }
+
+  private readonly frame = (timestamp: number): void => {
+    if (this.disposed) return;
+    const dt = this.lastTimestamp === undefined ? 0 : Math.min(0.25, (timestamp - this.lastTimestamp) / 1000);
+    this.lastTimestamp = timestamp;
+    if (this.playing) this.character.advance(dt * this.options.speed);
+    this.character.update();
+    const [r, g, b, a] = this.clear;
+    const { centerX, centerY, pixelsPerUnit } = this.view;
+    this.renderer.render(this.character, centerX, centerY, pixelsPerUnit, r, g, b, a);
+    this.frames++;
+    this.frameRequest = requestAnimationFrame(this.frame);
+  };
+}
+
+async function fetchBytes(src: string | undefined): Promise<Uint8Array> {
+  if (!src) throw new Error("the player needs `src` (a URL) or `data` (the file's bytes)");
+  const response = await fetch(src);
+  if (!response.ok) throw new Error(`could not load ${src}: HTTP ${response.status}`);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+/** Gives the canvas a drawing buffer of its CSS size in device pixels (crisp on HiDPI). */
+function sizeToElement(canvas: HTMLCanvasElement): void {
+  const dpr = window.devicePixelRatio || 1;
+  const width = Math.max(1, Math.round(canvas.clientWidth * dpr));
+  const height = Math.max(1, Math.round(canvas.clientHeight * dpr));
+  if (canvas.width !== width) canvas.width = width;
+  if (canvas.height !== height) canvas.height = height;
+}
