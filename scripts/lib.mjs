@@ -1,7 +1,8 @@
 // Shared helpers for the project's scripts: run commands, install what is missing,
 // build the pieces. Only Node built-ins, so it works before `npm install`.
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdirSync, readFileSync, statSync } from "node:fs";
+import { createHash } from "node:crypto";
+import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -74,10 +75,13 @@ export function ensureNpm() {
 /** Debian packages the tests need: Chromium for Playwright, software Vulkan for wgpu. */
 export function ensureSystemPackages() {
   const wanted = ["chromium", "mesa-vulkan-drivers", "libvulkan1"];
-  const missing = wanted.filter((p) => !(output("dpkg-query", ["-W", "-f=${Status}", p]) ?? "").includes("ok installed"));
+  const status = "-f=${Status}"; // dpkg-query's format syntax, not a template
+  const missing = wanted.filter((p) => !(output("dpkg-query", ["-W", status, p]) ?? "").includes("ok installed"));
   if (missing.length === 0) return;
   if (process.getuid?.() !== 0 || !output("apt-get", ["--version"])) {
-    throw new Error(`missing system packages: ${missing.join(", ")}; install them (Debian: apt-get install ${missing.join(" ")})`);
+    throw new Error(
+      `missing system packages: ${missing.join(", ")}; install them (Debian: apt-get install ${missing.join(" ")})`,
+    );
   }
   step(`installing ${missing.join(", ")} with apt-get`);
   run("apt-get", ["update", "-q"]);
@@ -90,10 +94,16 @@ export function ensureSystemPackages() {
 export function buildWasm() {
   for (const flavor of flavors) {
     step(`building the wasm core (${flavor.name})`);
-    run("cargo", ["build", "--release", "--target", wasmTriple, "-p", "gelenk-wasm", ...flavor.features], { cwd: coreRs });
+    run("cargo", ["build", "--release", "--target", wasmTriple, "-p", "gelenk-wasm", ...flavor.features], {
+      cwd: coreRs,
+    });
     const out = join(root, "web", "core", "pkg", flavor.name);
     mkdirSync(out, { recursive: true });
     const built = join(cargoTarget, wasmTriple, "release", "gelenk_wasm.wasm");
+    // wasm-opt takes most of the time: skip both steps when cargo's output is unchanged.
+    const stamp = join(out, "source.sha256");
+    const hash = createHash("sha256").update(readFileSync(built)).digest("hex");
+    if (existsSync(stamp) && readFileSync(stamp, "utf8") === hash) continue;
     run("wasm-bindgen", ["--target", "web", "--out-dir", out, "--out-name", "gelenk", built]);
     const wasm = join(out, "gelenk_bg.wasm");
     // The features rustc enables by default for wasm32; wasm-opt must accept them.
@@ -106,6 +116,7 @@ export function buildWasm() {
       "--enable-multivalue",
     ];
     run("wasm-opt", ["-Oz", ...features, wasm, "-o", wasm]);
+    writeFileSync(stamp, hash);
   }
 }
 

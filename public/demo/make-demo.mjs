@@ -11,14 +11,14 @@
 //   node public/demo/make-demo.mjs
 //   npm run gelenk -- pack public/demo/hero/hero.json -o public/demo/hero.gelenk
 
-import fs from 'node:fs';
-import path from 'node:path';
-import zlib from 'node:zlib';
-import { fileURLToPath } from 'node:url';
+import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import zlib from "node:zlib";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT_DIR = path.join(HERE, 'hero');
-const IMAGE_DIR = path.join(OUT_DIR, 'images');
+const OUT_DIR = path.join(HERE, "hero");
+const IMAGE_DIR = path.join(OUT_DIR, "images");
 
 /** Transparent border around every part image, in pixels. */
 const MARGIN = 2;
@@ -32,7 +32,7 @@ const OUTLINE = 3;
 function pngChunk(type, data) {
   const head = Buffer.alloc(8);
   head.writeUInt32BE(data.length, 0);
-  head.write(type, 4, 'ascii');
+  head.write(type, 4, "ascii");
   const crc = Buffer.alloc(4);
   crc.writeUInt32BE(zlib.crc32(Buffer.concat([head.subarray(4), data])) >>> 0, 0);
   return Buffer.concat([head, data, crc]);
@@ -55,9 +55,9 @@ function encodePng(width, height, rgba) {
   }
   return Buffer.concat([
     Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]),
-    pngChunk('IHDR', ihdr),
-    pngChunk('IDAT', zlib.deflateSync(raw, { level: 9 })),
-    pngChunk('IEND', Buffer.alloc(0)),
+    pngChunk("IHDR", ihdr),
+    pngChunk("IDAT", zlib.deflateSync(raw, { level: 9 })),
+    pngChunk("IEND", Buffer.alloc(0)),
   ]);
 }
 
@@ -66,7 +66,7 @@ function encodePng(width, height, rgba) {
 // y DOWN (image rows). Negative inside, positive outside, in pixels.
 // ---------------------------------------------------------------------------
 
-const clamp = (v, lo, hi) => (v < lo ? lo : v > hi ? hi : v);
+const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 const len = (x, y) => Math.sqrt(x * x + y * y);
 
 const circle = (cx, cy, r) => (x, y) => len(x - cx, y - cy) - r;
@@ -166,21 +166,25 @@ const roundPolygon = (pts, r) => {
 const ring = (cx, cy, R, t) => (x, y) => Math.abs(len(x - cx, y - cy) - R) - t;
 
 /** Half plane y > y0 (inside below the line, image y-down). */
-const below = (y0) => (x, y) => y0 - y;
-const above = (y0) => (x, y) => y - y0;
+const below = (y0) => (_x, y) => y0 - y;
+const above = (y0) => (_x, y) => y - y0;
 const leftOf = (x0) => (x) => x - x0;
 const rightOf = (x0) => (x) => x0 - x;
 
-const union = (...fs) => (x, y) => {
-  let d = Infinity;
-  for (const f of fs) d = Math.min(d, f(x, y));
-  return d;
-};
-const intersect = (...fs) => (x, y) => {
-  let d = -Infinity;
-  for (const f of fs) d = Math.max(d, f(x, y));
-  return d;
-};
+const union =
+  (...fs) =>
+  (x, y) => {
+    let d = Infinity;
+    for (const f of fs) d = Math.min(d, f(x, y));
+    return d;
+  };
+const intersect =
+  (...fs) =>
+  (x, y) => {
+    let d = -Infinity;
+    for (const f of fs) d = Math.max(d, f(x, y));
+    return d;
+  };
 const subtract = (a, b) => (x, y) => Math.max(a(x, y), -b(x, y));
 /** Grows (k > 0) or shrinks (k < 0) a shape by k pixels. */
 const grow = (f, k) => (x, y) => f(x, y) - k;
@@ -204,7 +208,7 @@ class Canvas {
 
   /** Composites `color` over the canvas wherever `sd` is inside, anti-aliased. */
   fill(sd, color, opacity = 1) {
-    const [r, g, b] = typeof color === 'string' ? hex(color) : color;
+    const [r, g, b] = typeof color === "string" ? hex(color) : color;
     const { width, height, px } = this;
     const ox = width / 2;
     const oy = height / 2;
@@ -269,20 +273,20 @@ function detail(canvas, inner, sd, color, opacity = 1) {
 // Palette
 // ---------------------------------------------------------------------------
 
-const SKIN = { fill: '#f2c29b', line: '#8c5637', dark: '#dfa77f', light: '#fcdcc2' };
-const HAIR = { fill: '#4b2e21', line: '#24150e', dark: '#3b2319', light: '#74492f' };
-const TUNIC = { fill: '#2f8c9c', line: '#174650', dark: '#257483', light: '#57b5c2' };
-const CAPE = { fill: '#b8323a', line: '#5e161c', dark: '#9a2830', light: '#d25760' };
-const HEM = '#86212a';
-const TROUSERS = { fill: '#3e4a67', line: '#1c2336', dark: '#333d57', light: '#5a6784' };
-const SHOE = { fill: '#5c3a27', line: '#2a180e', dark: '#4a2d1d', light: '#82583d' };
-const SOLE = '#3a2417';
-const BELT = { fill: '#5b3a22', line: '#2a180c' };
-const GOLD = { fill: '#e3b341', line: '#7a5512', light: '#f7dc86' };
-const EYE_WHITE = '#ffffff';
-const PUPIL = '#2a2030';
-const MOUTH = '#7a3328';
-const CHEEK = '#f08f86';
+const SKIN = { fill: "#f2c29b", line: "#8c5637", dark: "#dfa77f", light: "#fcdcc2" };
+const HAIR = { fill: "#4b2e21", line: "#24150e", dark: "#3b2319", light: "#74492f" };
+const TUNIC = { fill: "#2f8c9c", line: "#174650", dark: "#257483", light: "#57b5c2" };
+const CAPE = { fill: "#b8323a", line: "#5e161c", dark: "#9a2830", light: "#d25760" };
+const HEM = "#86212a";
+const TROUSERS = { fill: "#3e4a67", line: "#1c2336", dark: "#333d57", light: "#5a6784" };
+const SHOE = { fill: "#5c3a27", line: "#2a180e", dark: "#4a2d1d", light: "#82583d" };
+const SOLE = "#3a2417";
+const BELT = { fill: "#5b3a22", line: "#2a180c" };
+const GOLD = { fill: "#e3b341", line: "#7a5512", light: "#f7dc86" };
+const EYE_WHITE = "#ffffff";
+const PUPIL = "#2a2030";
+const MOUTH = "#7a3328";
+const CHEEK = "#f08f86";
 
 // ---------------------------------------------------------------------------
 // The parts. Each draw function gets a canvas whose origin is the image centre;
@@ -301,10 +305,40 @@ function drawCape(c) {
   const inner = shape(c, sd, CAPE, { shadow: [7, 0], light: [3, 3] });
   // Folds: two long soft wedges, darker, fanning out towards the hem.
   for (const s of [-1, 1]) {
-    detail(c, inner, polygon([[s * 20, -80], [s * 46, 95], [s * 30, 95]]), CAPE.dark, 0.9);
-    detail(c, inner, polygon([[s * 44, -60], [s * 72, 95], [s * 62, 95]]), CAPE.dark, 0.7);
+    detail(
+      c,
+      inner,
+      polygon([
+        [s * 20, -80],
+        [s * 46, 95],
+        [s * 30, 95],
+      ]),
+      CAPE.dark,
+      0.9,
+    );
+    detail(
+      c,
+      inner,
+      polygon([
+        [s * 44, -60],
+        [s * 72, 95],
+        [s * 62, 95],
+      ]),
+      CAPE.dark,
+      0.7,
+    );
   }
-  detail(c, inner, polygon([[0, -70], [5, 95], [-5, 95]]), CAPE.dark, 0.9);
+  detail(
+    c,
+    inner,
+    polygon([
+      [0, -70],
+      [5, 95],
+      [-5, 95],
+    ]),
+    CAPE.dark,
+    0.9,
+  );
   // Hem band.
   detail(c, inner, below(80), HEM);
   detail(c, inner, intersect(below(78), above(81)), CAPE.line, 0.6);
@@ -314,7 +348,11 @@ function drawTorso(c) {
   const sd = roundRect(0, 0, 50, 75, [20, 20, 14, 14]);
   const inner = shape(c, sd, TUNIC, { shadow: [7, 5] });
   // V-neck opening showing the neck.
-  const neck = polygon([[-15, -76], [15, -76], [0, -52]]);
+  const neck = polygon([
+    [-15, -76],
+    [15, -76],
+    [0, -52],
+  ]);
   detail(c, inner, grow(neck, 3), TUNIC.line);
   detail(c, inner, neck, SKIN.fill);
   detail(c, inner, intersect(neck, subtract(neck, shift(neck, -4, -3))), SKIN.dark);
@@ -331,7 +369,7 @@ function drawTorso(c) {
   const belt = intersect(below(36), above(52));
   detail(c, inner, belt, BELT.line);
   detail(c, inner, intersect(below(38.5), above(49.5)), BELT.fill);
-  detail(c, inner, intersect(below(39.5), above(41)), '#7a5235', 0.8);
+  detail(c, inner, intersect(below(39.5), above(41)), "#7a5235", 0.8);
   const buckle = roundRect(0, 44, 10, 10, 3);
   c.fill(buckle, GOLD.line);
   c.fill(grow(buckle, -2.5), GOLD.fill);
@@ -383,7 +421,7 @@ function drawLimb(c, w, h, pal, extra) {
 }
 
 function drawUpperArm(c) {
-  drawLimb(c, 28, 98, TUNIC, (inner, r, half) => {
+  drawLimb(c, 28, 98, TUNIC, (inner, _r, half) => {
     // Sleeve cuff at the elbow.
     detail(c, inner, below(half + 2), TUNIC.dark);
     detail(c, inner, intersect(below(half), above(half + 3)), TUNIC.line, 0.6);
@@ -407,14 +445,14 @@ function drawHand(c, side) {
 }
 
 function drawThigh(c) {
-  drawLimb(c, 34, 124, TROUSERS, (inner, r, half) => {
+  drawLimb(c, 34, 124, TROUSERS, (inner, _r, half) => {
     // A faint crease running down the front.
     detail(c, inner, capsule(-2, -half + 20, -1, half - 12, 0.9), TROUSERS.line, 0.3);
   });
 }
 
 function drawShin(c) {
-  drawLimb(c, 30, 114, TROUSERS, (inner, r, half) => {
+  drawLimb(c, 30, 114, TROUSERS, (inner, _r, half) => {
     // Turned-up cuff at the ankle (the shoe covers the very bottom).
     detail(c, inner, intersect(below(half - 26), above(half - 12)), TROUSERS.dark);
     detail(c, inner, intersect(below(half - 27), above(half - 24.5)), TROUSERS.line, 0.6);
@@ -434,7 +472,7 @@ function drawFoot(c, side) {
   detail(c, inner, below(6), SOLE);
   detail(c, inner, intersect(below(4.5), above(6.5)), SHOE.line, 0.7);
   // Laces.
-  for (const dy of [-6, -2]) detail(c, inner, capsule(-out * 4 - 4, dy, -out * 4 + 4, dy, 1), '#d8c8a8', 0.9);
+  for (const dy of [-6, -2]) detail(c, inner, capsule(-out * 4 - 4, dy, -out * 4 + 4, dy, 1), "#d8c8a8", 0.9);
 }
 
 // ---------------------------------------------------------------------------
@@ -443,18 +481,21 @@ function drawFoot(c, side) {
 
 /** name, parent, world joint [x, y], world rotation (degrees, CCW), length. */
 const BONES = [
-  ['root', null, [0, 0], 0, 0],
-  ['hip', 'root', [0, 200], 0, 0],
-  ['torso', 'hip', [0, 200], 90, 130],
-  ['head', 'torso', [0, 330], 90, 100],
-  ['cape', 'torso', [0, 328], -90, 200],
+  ["root", null, [0, 0], 0, 0],
+  ["hip", "root", [0, 200], 0, 0],
+  ["torso", "hip", [0, 200], 90, 130],
+  ["head", "torso", [0, 330], 90, 100],
+  ["cape", "torso", [0, 328], -90, 200],
 ];
-for (const [side, s] of [['left', -1], ['right', 1]]) {
+for (const [side, s] of [
+  ["left", -1],
+  ["right", 1],
+]) {
   BONES.push(
-    [`upper_arm_${side}`, 'torso', [s * 58, 318], -90, 70],
+    [`upper_arm_${side}`, "torso", [s * 58, 318], -90, 70],
     [`forearm_${side}`, `upper_arm_${side}`, [s * 58, 248], -90, 65],
     [`hand_${side}`, `forearm_${side}`, [s * 58, 183], -90, 30],
-    [`thigh_${side}`, 'hip', [s * 26, 200], -90, 90],
+    [`thigh_${side}`, "hip", [s * 26, 200], -90, 90],
     [`shin_${side}`, `thigh_${side}`, [s * 26, 110], -90, 84],
     [`foot_${side}`, `shin_${side}`, [s * 26, 26], -90, 20],
   );
@@ -466,7 +507,10 @@ const PARTS = {
   torso: { c: [0, 265], w: 100, h: 150, draw: drawTorso },
   head: { c: [0, 382], w: 88, h: 100, draw: drawHead },
 };
-for (const [side, s] of [['left', -1], ['right', 1]]) {
+for (const [side, s] of [
+  ["left", -1],
+  ["right", 1],
+]) {
   // Capsules run from joint to joint, so a box is the joint span plus the width.
   PARTS[`upper_arm_${side}`] = { c: [s * 58, 283], w: 28, h: 98, draw: drawUpperArm };
   PARTS[`forearm_${side}`] = { c: [s * 58, 215.5], w: 24, h: 89, draw: drawForearm };
@@ -478,13 +522,21 @@ for (const [side, s] of [['left', -1], ['right', 1]]) {
 
 /** Draw order, back to front. */
 const DRAW_ORDER = [
-  'cape',
-  'thigh_left', 'shin_left', 'foot_left',
-  'thigh_right', 'shin_right', 'foot_right',
-  'torso',
-  'upper_arm_left', 'forearm_left', 'hand_left',
-  'upper_arm_right', 'forearm_right', 'hand_right',
-  'head',
+  "cape",
+  "thigh_left",
+  "shin_left",
+  "foot_left",
+  "thigh_right",
+  "shin_right",
+  "foot_right",
+  "torso",
+  "upper_arm_left",
+  "forearm_left",
+  "hand_left",
+  "upper_arm_right",
+  "forearm_right",
+  "hand_right",
+  "head",
 ];
 
 // ---------------------------------------------------------------------------
@@ -542,7 +594,7 @@ function fileRegion(part) {
   const [, , [jx, jy], wrot] = boneByName.get(part);
   const [cx, cy] = PARTS[part].c;
   const [x, y] = rotate(cx - jx, cy - jy, -wrot);
-  const region = { type: 'region', image: part };
+  const region = { type: "region", image: part };
   if (round3(x)) region.x = round3(x);
   if (round3(y)) region.y = round3(y);
   const rotation = wrapDeg(-wrot);
@@ -579,7 +631,6 @@ function vectorKeys(f) {
   return keys;
 }
 
-const cos = (t) => Math.cos(TAU * t);
 const sin = (t) => Math.sin(TAU * t);
 /** Half a sine bump: 0 → 1 → 0 over [start, start + 0.5], zero elsewhere. */
 const bump = (t, start) => {
@@ -591,7 +642,10 @@ function walk() {
   const bones = {};
   // Seen from the front, a step is a leg that lifts and foreshortens: the thigh and shin
   // shorten (scale x along the bone) and the knee turns out, one leg per half-cycle.
-  for (const [side, s, start] of [['left', 1, 0], ['right', -1, 0.5]]) {
+  for (const [side, s, start] of [
+    ["left", 1, 0],
+    ["right", -1, 0.5],
+  ]) {
     const lift = (t) => bump(t, start);
     const otherLift = (t) => bump(t, 0.5 - start);
     bones[`thigh_${side}`] = {
@@ -615,7 +669,7 @@ function walk() {
   // BTreeMap order, so a Rust round trip writes the same file.
   const sorted = {};
   for (const k of Object.keys(bones).sort()) sorted[k] = bones[k];
-  return { name: 'walk', duration: DURATION, bones: sorted };
+  return { name: "walk", duration: DURATION, bones: sorted };
 }
 
 // ---------------------------------------------------------------------------
@@ -637,18 +691,18 @@ function main() {
   for (const name of [...DRAW_ORDER].sort()) attachments[name] = { [name]: fileRegion(name) };
 
   const doc = {
-    format: 'gelenk',
+    format: "gelenk",
     version: 1,
-    name: 'hero',
+    name: "hero",
     bones: BONES.map(fileBone),
     slots: DRAW_ORDER.map((name) => ({ name, bone: name, attachment: name })),
-    skins: [{ name: 'default', attachments }],
+    skins: [{ name: "default", attachments }],
     images: DRAW_ORDER.map((name) => ({ name })),
     animations: [walk()],
   };
-  fs.writeFileSync(path.join(OUT_DIR, 'hero.json'), `${JSON.stringify(doc, null, 2)}\n`);
+  fs.writeFileSync(path.join(OUT_DIR, "hero.json"), `${JSON.stringify(doc, null, 2)}\n`);
 
-  console.log(`wrote ${DRAW_ORDER.length} images and hero.json to ${path.relative(process.cwd(), OUT_DIR) || '.'}`);
+  console.log(`wrote ${DRAW_ORDER.length} images and hero.json to ${path.relative(process.cwd(), OUT_DIR) || "."}`);
 }
 
 main();

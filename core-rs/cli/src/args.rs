@@ -11,7 +11,11 @@ pub struct Args {
 
 impl Args {
     /// `value_options` take a value (`--time 0.5`, `-o out.png`); `flags` take none.
-    pub fn parse(argv: &[String], value_options: &[&str], flags: &[&str]) -> Result<Self, CliError> {
+    pub fn parse(
+        argv: &[String],
+        value_options: &[&str],
+        flags: &[&str],
+    ) -> Result<Self, CliError> {
         let mut args = Self {
             positional: Vec::new(),
             options: HashMap::new(),

@@ -1,7 +1,7 @@
 use crate::args::Args;
 use gelenk_model::{file::FileDocument, Document, LoadError};
 use gelenk_pose::Instance;
-use gelenk_render::{gpu::Offscreen, setup_bounds, Camera, DrawList, RenderError};
+use gelenk_render::RenderError;
 use std::path::Path;
 
 pub const USAGE: &str = "\
@@ -35,7 +35,14 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
         "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json"])?),
         "render" => render(&Args::parse(
             rest,
-            &["--animation", "--time", "--width", "--height", "--background", "-o"],
+            &[
+                "--animation",
+                "--time",
+                "--width",
+                "--height",
+                "--background",
+                "-o",
+            ],
             &[],
         )?),
         "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
@@ -90,7 +97,11 @@ fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
             let known: Vec<&str> = doc.animations.iter().map(|a| a.name.as_str()).collect();
             return Err(CliError::Input(format!(
                 "no animation named '{name}' (the file has: {})",
-                if known.is_empty() { "none".into() } else { known.join(", ") }
+                if known.is_empty() {
+                    "none".into()
+                } else {
+                    known.join(", ")
+                }
             )));
         }
     }
@@ -167,26 +178,8 @@ fn render(args: &Args) -> Result<(), CliError> {
     }
     let background = parse_background(args.get("--background"))?;
     let (doc, instance) = posed(args)?;
-    let png = render_png(&doc, &instance, width, height, background)?;
+    let png = gelenk_render::gpu::render_png(&doc, &instance, width, height, background)?;
     write(out, &png)
-}
-
-/// Renders an instance framed on the document's setup pose, as a PNG.
-pub fn render_png(
-    doc: &Document,
-    instance: &Instance,
-    width: u32,
-    height: u32,
-    background: [f64; 4],
-) -> Result<Vec<u8>, CliError> {
-    let mut offscreen = Offscreen::new(width, height)?;
-    offscreen.renderer_mut().set_images(&doc.images);
-    let mut list = DrawList::new();
-    list.build(doc, instance);
-    let padding = width.min(height) as f32 * 0.08;
-    let camera = Camera::fit(&setup_bounds(doc), width, height, padding);
-    let pixels = offscreen.render(&list, &camera, background)?;
-    Ok(gelenk_render::encode_png(width, height, &pixels)?)
 }
 
 fn pack(args: &Args) -> Result<(), CliError> {
@@ -203,7 +196,13 @@ fn pack(args: &Args) -> Result<(), CliError> {
     let pngs = file
         .images
         .iter()
-        .map(|img| read(&dir.join("images").join(format!("{}.png", img.name)).to_string_lossy()))
+        .map(|img| {
+            read(
+                &dir.join("images")
+                    .join(format!("{}.png", img.name))
+                    .to_string_lossy(),
+            )
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let png_refs: Vec<&[u8]> = pngs.iter().map(Vec::as_slice).collect();
     let bytes = Document::pack_file(&file, &png_refs).map_err(|source| CliError::Load {

@@ -1,4 +1,5 @@
-//! The binary container of a `.gelenk` file: a signature, a version, then tagged chunks.
+//! The binary container of a `.gelenk` file: a signature, a version, a chunk count, then
+//! tagged chunks. The count lets a reader tell a file cut at a chunk boundary from a whole one.
 //! See `docs/format.md`.
 
 use crate::LoadError;
@@ -9,6 +10,8 @@ pub const MAGIC: [u8; 8] = *b"\x89GLK\r\n\x1a\n";
 pub const CONTAINER_VERSION: u32 = 1;
 /// Upper bound on chunks, so a hostile file cannot make us allocate a huge index.
 const MAX_CHUNKS: usize = 4096;
+/// Signature, version, chunk count.
+const HEADER_LEN: usize = 16;
 
 /// One tagged chunk: `JSON` (the document, exactly one, first) or `IMG ` (one PNG per
 /// image, in the order of the document's `images`).
@@ -20,10 +23,12 @@ pub struct Chunk<'a> {
 
 /// Writes chunks into a container.
 pub fn pack(chunks: &[Chunk<'_>]) -> Vec<u8> {
-    let size = 12 + chunks.iter().map(|c| 8 + c.data.len()).sum::<usize>();
+    let size = HEADER_LEN + chunks.iter().map(|c| 8 + c.data.len()).sum::<usize>();
     let mut out = Vec::with_capacity(size);
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&CONTAINER_VERSION.to_le_bytes());
+    let count = u32::try_from(chunks.len()).unwrap_or(u32::MAX);
+    out.extend_from_slice(&count.to_le_bytes());
     for chunk in chunks {
         out.extend_from_slice(&chunk.tag);
         let len = u32::try_from(chunk.data.len()).unwrap_or(u32::MAX);
@@ -56,12 +61,19 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<Chunk<'_>>, LoadError> {
             supported: CONTAINER_VERSION,
         });
     }
-    let mut chunks = Vec::new();
-    let mut at = 12;
-    while at < bytes.len() {
-        if chunks.len() == MAX_CHUNKS {
-            return Err(LoadError::Malformed(format!(
-                "more than {MAX_CHUNKS} chunks"
+    let count = read_u32(bytes, 12, "the chunk count")? as usize;
+    if count > MAX_CHUNKS {
+        return Err(LoadError::Malformed(format!(
+            "{count} chunks declared, more than the limit of {MAX_CHUNKS}"
+        )));
+    }
+    let mut chunks = Vec::with_capacity(count);
+    let mut at = HEADER_LEN;
+    while chunks.len() < count {
+        if at == bytes.len() {
+            return Err(LoadError::Truncated(format!(
+                "{count} chunks declared, the file ends after {}",
+                chunks.len()
             )));
         }
         let header = bytes.get(at..at + 8).ok_or_else(|| {
@@ -83,20 +95,32 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<Chunk<'_>>, LoadError> {
         chunks.push(Chunk { tag, data });
         at = start + len;
     }
+    if at != bytes.len() {
+        return Err(LoadError::Malformed(format!(
+            "{} bytes after the last chunk",
+            bytes.len() - at
+        )));
+    }
     Ok(chunks)
 }
 
 /// A tag as text for messages (non-printable bytes become '?').
 pub(crate) fn tag_name(tag: [u8; 4]) -> String {
     tag.iter()
-        .map(|&b| if b.is_ascii_graphic() || b == b' ' { b as char } else { '?' })
+        .map(|&b| {
+            if b.is_ascii_graphic() || b == b' ' {
+                b as char
+            } else {
+                '?'
+            }
+        })
         .collect()
 }
 
 fn read_u32(bytes: &[u8], at: usize, what: &str) -> Result<u32, LoadError> {
-    let b = bytes.get(at..at + 4).ok_or_else(|| {
-        LoadError::Truncated(format!("{what} at byte {at} is cut off"))
-    })?;
+    let b = bytes
+        .get(at..at + 4)
+        .ok_or_else(|| LoadError::Truncated(format!("{what} at byte {at} is cut off")))?;
     Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
 }
 
@@ -107,8 +131,14 @@ mod tests {
     #[test]
     fn round_trips_chunks() {
         let chunks = [
-            Chunk { tag: *b"JSON", data: b"{}" },
-            Chunk { tag: *b"IMG ", data: &[1, 2, 3] },
+            Chunk {
+                tag: *b"JSON",
+                data: b"{}",
+            },
+            Chunk {
+                tag: *b"IMG ",
+                data: &[1, 2, 3],
+            },
         ];
         let bytes = pack(&chunks);
         assert_eq!(unpack(&bytes).unwrap(), chunks);
@@ -116,7 +146,10 @@ mod tests {
 
     #[test]
     fn every_truncation_is_reported_as_truncated() {
-        let bytes = pack(&[Chunk { tag: *b"JSON", data: b"{\"a\":1}" }]);
+        let bytes = pack(&[Chunk {
+            tag: *b"JSON",
+            data: b"{\"a\":1}",
+        }]);
         for cut in 1..bytes.len() {
             match unpack(&bytes[..cut]) {
                 Err(LoadError::Truncated(_)) => {}
@@ -130,6 +163,9 @@ mod tests {
         assert_eq!(unpack(b"\x89PNG\r\n\x1a\n...."), Err(LoadError::NotGelenk));
         let mut bytes = pack(&[]);
         bytes[8] = 9;
-        assert!(matches!(unpack(&bytes), Err(LoadError::TooNew { found: 9, .. })));
+        assert!(matches!(
+            unpack(&bytes),
+            Err(LoadError::TooNew { found: 9, .. })
+        ));
     }
 }

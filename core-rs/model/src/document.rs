@@ -142,7 +142,10 @@ impl Document {
             tag: *b"JSON",
             data: &json,
         }];
-        chunks.extend(pngs.iter().map(|data| Chunk { tag: *b"IMG ", data }));
+        chunks.extend(pngs.iter().map(|data| Chunk {
+            tag: *b"IMG ",
+            data,
+        }));
         Ok(pack(&chunks))
     }
 
@@ -195,7 +198,10 @@ impl Document {
         for slot in &slots {
             if let Some(name) = &slot.attachment {
                 let slot_i = slot_index[slot.name.as_str()];
-                if !skins.iter().any(|s| s.attachments[slot_i].contains_key(name)) {
+                if !skins
+                    .iter()
+                    .any(|s| s.attachments[slot_i].contains_key(name))
+                {
                     return Err(LoadError::Invalid(format!(
                         "slot '{}' shows attachment '{name}', which no skin defines for it",
                         slot.name
@@ -335,8 +341,10 @@ fn update_order(bones: &[Bone]) -> Result<Vec<usize>, LoadError> {
                     // The last bone on the chain has `i` as its parent, closing the loop.
                     let child = chain[chain.len() - 1];
                     let from = chain.iter().position(|&c| c == i).unwrap_or(0);
-                    let mut path: Vec<&str> =
-                        chain[from..].iter().map(|&c| bones[c].name.as_str()).collect();
+                    let mut path: Vec<&str> = chain[from..]
+                        .iter()
+                        .map(|&c| bones[c].name.as_str())
+                        .collect();
                     path.push(&bones[i].name);
                     return Err(LoadError::Invalid(format!(
                         "bone '{}' has parent '{}' (a cycle: {})",
@@ -421,7 +429,10 @@ fn resolve_skins(
         .collect()
 }
 
-fn check_times(times: impl Iterator<Item = f32>, what: &dyn Fn() -> String) -> Result<f32, LoadError> {
+fn check_times(
+    times: impl Iterator<Item = f32>,
+    what: &dyn Fn() -> String,
+) -> Result<f32, LoadError> {
     let mut last = 0.0f32;
     let mut count = 0usize;
     for t in times {
@@ -441,7 +452,10 @@ fn check_times(times: impl Iterator<Item = f32>, what: &dyn Fn() -> String) -> R
         last = t;
     }
     if count > MAX_KEYS {
-        return Err(LoadError::Invalid(format!("{} has more than {MAX_KEYS} keys", what())));
+        return Err(LoadError::Invalid(format!(
+            "{} has more than {MAX_KEYS} keys",
+            what()
+        )));
     }
     Ok(last)
 }
@@ -467,11 +481,20 @@ fn resolve_animations(
                     let (a, b) = (anim.name.clone(), bone_name.clone());
                     move || format!("animation '{a}', bone '{b}', {prop}")
                 };
-                last_key = last_key.max(check_times(t.rotate.iter().map(|k| k.time), &what("rotate"))?);
+                last_key = last_key.max(check_times(
+                    t.rotate.iter().map(|k| k.time),
+                    &what("rotate"),
+                )?);
+                last_key = last_key.max(check_times(
+                    t.translate.iter().map(|k| k.time),
+                    &what("translate"),
+                )?);
                 last_key =
-                    last_key.max(check_times(t.translate.iter().map(|k| k.time), &what("translate"))?);
-                last_key = last_key.max(check_times(t.scale.iter().map(|k| k.time), &what("scale"))?);
-                finite(&t.rotate.iter().map(|k| k.value).collect::<Vec<_>>(), what("rotate"))?;
+                    last_key.max(check_times(t.scale.iter().map(|k| k.time), &what("scale"))?);
+                finite(
+                    &t.rotate.iter().map(|k| k.value).collect::<Vec<_>>(),
+                    what("rotate"),
+                )?;
                 for (keys, prop) in [(&t.translate, "translate"), (&t.scale, "scale")] {
                     finite(
                         &keys.iter().flat_map(|k| [k.x, k.y]).collect::<Vec<_>>(),

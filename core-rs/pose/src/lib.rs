@@ -28,13 +28,14 @@ impl Affine {
 
     /// The matrix of a local transform: rotation and shear in degrees, then scale.
     pub fn from_local(t: &Transform) -> Self {
-        let rx = (t.rotation + t.shear_x).to_radians();
-        let ry = (t.rotation + 90.0 + t.shear_y).to_radians();
+        // The y axis sits at rotation + 90° + shear Y: cos(θ + 90°) = −sin θ, sin(θ + 90°) = cos θ.
+        let (sin_x, cos_x) = sin_cos_degrees(t.rotation + t.shear_x);
+        let (sin_y, cos_y) = sin_cos_degrees(t.rotation + t.shear_y);
         Self {
-            a: rx.cos() * t.scale_x,
-            b: ry.cos() * t.scale_y,
-            c: rx.sin() * t.scale_x,
-            d: ry.sin() * t.scale_y,
+            a: cos_x * t.scale_x,
+            b: -sin_y * t.scale_y,
+            c: sin_x * t.scale_x,
+            d: cos_y * t.scale_y,
             x: t.x,
             y: t.y,
         }
@@ -57,6 +58,19 @@ impl Affine {
             self.a * px + self.b * py + self.x,
             self.c * px + self.d * py + self.y,
         )
+    }
+}
+
+/// Sine and cosine of an angle in degrees, exact at multiples of 90° so that upright and
+/// axis-aligned bones get clean matrices (f32 `cos(π/2)` is not 0).
+pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
+    let d = degrees.rem_euclid(360.0);
+    match d {
+        0.0 => (0.0, 1.0),
+        90.0 => (1.0, 0.0),
+        180.0 => (0.0, -1.0),
+        270.0 => (-1.0, 0.0),
+        _ => d.to_radians().sin_cos(),
     }
 }
 

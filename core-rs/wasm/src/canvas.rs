@@ -81,11 +81,7 @@ impl CanvasRenderer {
             height,
         };
         self.target
-            .render(
-                &self.list,
-                &camera,
-                [clear_r, clear_g, clear_b, clear_a],
-            )
+            .render(&self.list, &camera, [clear_r, clear_g, clear_b, clear_a])
             .map_err(|e| JsError::new(&e.to_string()))?;
         Ok(self.list.batches.len())
     }

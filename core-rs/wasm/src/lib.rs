@@ -17,7 +17,12 @@ pub use canvas::CanvasRenderer;
 /// Which graphics flavour this build was compiled for: "webgpu" or "webgl".
 #[wasm_bindgen(js_name = gpuFlavor)]
 pub fn gpu_flavor() -> String {
-    if cfg!(feature = "webgl") { "webgl" } else { "webgpu" }.into()
+    if cfg!(feature = "webgl") {
+        "webgl"
+    } else {
+        "webgpu"
+    }
+    .into()
 }
 
 /// A loaded `.gelenk` document, shared by any number of characters.

@@ -2,7 +2,7 @@
 // so the WebGPU build's generated types describe either.
 import type * as Wasm from "../pkg/webgpu/gelenk.js";
 
-export type { Character, CanvasRenderer, Project } from "../pkg/webgpu/gelenk.js";
+export type { CanvasRenderer, Character, Project } from "../pkg/webgpu/gelenk.js";
 
 /** "webgpu": the default build; "webgl": the WebGL2 fallback build. */
 export type Flavor = "webgpu" | "webgl";
@@ -23,11 +23,7 @@ export interface Core {
  * grow), so read it right away.
  */
 export function worldTransforms(core: Core, character: Wasm.Character): Float32Array {
-  return new Float32Array(
-    core.memory.buffer,
-    character.worldTransformsPtr(),
-    character.worldTransformsLen(),
-  );
+  return new Float32Array(core.memory.buffer, character.worldTransformsPtr(), character.worldTransformsLen());
 }
 
 /** A bone's world transform as {a, b, c, d, x, y}, or undefined for an unknown bone. */

@@ -34,8 +34,7 @@ export function loadCore(flavor?: Flavor): Promise<Core> {
 
 async function importFlavor(flavor: Flavor): Promise<Core> {
   // Literal paths, so bundlers see both builds and emit each as its own chunk.
-  const module =
-    flavor === "webgpu" ? await import("../pkg/webgpu/gelenk.js") : await import("../pkg/webgl/gelenk.js");
+  const module = flavor === "webgpu" ? await import("../pkg/webgpu/gelenk.js") : await import("../pkg/webgl/gelenk.js");
   const { memory } = await module.default();
   const wasm: CoreApi = module;
   return { flavor, wasm, memory };

@@ -9,13 +9,6 @@ const projectName = document.getElementById("project-name") as HTMLElement;
 const playToggle = document.getElementById("play-toggle") as HTMLButtonElement;
 const viewport = document.getElementById("viewport") as HTMLCanvasElement;
 
-declare global {
-  interface Window {
-    /** The running editor, for debugging from the console and for end-to-end tests. */
-    gelenk?: { player: Player };
-  }
-}
-
 async function start(): Promise<void> {
   const player = await Player.create(viewport, { src: DEMO_URL, background: "#2b2f37", padding: 32 });
   window.gelenk = { player };

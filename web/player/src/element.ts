@@ -15,7 +15,8 @@ export class GelenkPlayerElement extends HTMLElement {
     super();
     const root = this.attachShadow({ mode: "open" });
     const style = document.createElement("style");
-    style.textContent = ":host{display:block;position:relative;width:300px;height:300px}canvas{width:100%;height:100%;display:block}";
+    style.textContent =
+      ":host{display:block;position:relative;width:300px;height:300px}canvas{width:100%;height:100%;display:block}";
     root.append(style, this.canvas);
   }
 

@@ -68,12 +68,20 @@ export class Player {
     sizeToElement(canvas);
     const renderer = await core.wasm.CanvasRenderer.create(canvas);
     renderer.setProject(project);
-    return new Player(canvas, core, project, character, renderer, {
-      loop: options.loop ?? true,
-      autoplay: options.autoplay ?? true,
-      speed: options.speed ?? 1,
-      padding: options.padding ?? 16,
-    }, clear);
+    return new Player(
+      canvas,
+      core,
+      project,
+      character,
+      renderer,
+      {
+        loop: options.loop ?? true,
+        autoplay: options.autoplay ?? true,
+        speed: options.speed ?? 1,
+        padding: options.padding ?? 16,
+      },
+      clear,
+    );
   }
 
   /** "WebGPU" or "WebGL2/GL". */

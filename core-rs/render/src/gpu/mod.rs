@@ -2,15 +2,15 @@
 //! device and records draw lists into any colour target; [`SurfaceRenderer`] presents
 //! to a window or canvas surface; [`Offscreen`] renders headless into pixels (native).
 
-mod renderer;
-mod surface;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
+mod renderer;
+mod surface;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use offscreen::{render_png, Offscreen};
 pub use renderer::Renderer;
 pub use surface::SurfaceRenderer;
-#[cfg(not(target_arch = "wasm32"))]
-pub use offscreen::Offscreen;
 
 /// Which graphics API a renderer ended up on, for status lines and tests.
 pub fn backend_name(backend: wgpu::Backend) -> &'static str {

@@ -1,5 +1,7 @@
 use super::Renderer;
-use crate::{Camera, DrawList, RenderError};
+use crate::{encode_png, setup_bounds, Camera, DrawList, RenderError};
+use gelenk_model::Document;
+use gelenk_pose::Instance;
 
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
@@ -65,7 +67,11 @@ impl Offscreen {
 
     /// "llvmpipe (Vulkan)" and the like.
     pub fn adapter_description(&self) -> String {
-        format!("{} ({})", self.adapter_name, super::backend_name(self.backend))
+        format!(
+            "{} ({})",
+            self.adapter_name,
+            super::backend_name(self.backend)
+        )
     }
 
     /// Renders and reads the frame back: premultiplied RGBA8, rows top to bottom.
@@ -88,8 +94,7 @@ impl Offscreen {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        let mut encoder =
-            device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         self.renderer
             .encode(&mut encoder, &view, list, camera, clear)?;
         encoder.copy_texture_to_buffer(
@@ -130,4 +135,23 @@ impl Offscreen {
         }
         Ok(pixels)
     }
+}
+
+/// Renders a posed instance headless as a PNG, framed on the document's setup pose
+/// (so frames of one animation share a frame) with 8% of the smaller side as margin.
+pub fn render_png(
+    doc: &Document,
+    instance: &Instance,
+    width: u32,
+    height: u32,
+    background: [f64; 4],
+) -> Result<Vec<u8>, RenderError> {
+    let mut offscreen = Offscreen::new(width, height)?;
+    offscreen.renderer_mut().set_images(&doc.images);
+    let mut list = DrawList::new();
+    list.build(doc, instance);
+    let padding = width.min(height) as f32 * 0.08;
+    let camera = Camera::fit(&setup_bounds(doc), width, height, padding);
+    let pixels = offscreen.render(&list, &camera, background)?;
+    encode_png(width, height, &pixels)
 }

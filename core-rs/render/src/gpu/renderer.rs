@@ -193,10 +193,16 @@ impl Renderer {
             0,
             bytemuck::cast_slice(&camera.clip_transform()),
         );
-        self.vertices
-            .write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
-        self.indices
-            .write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
+        self.vertices.write(
+            &self.device,
+            &self.queue,
+            bytemuck::cast_slice(&list.vertices),
+        );
+        self.indices.write(
+            &self.device,
+            &self.queue,
+            bytemuck::cast_slice(&list.indices),
+        );
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("gelenk frame"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
