@@ -10,13 +10,13 @@ ensureRustTools();
 ensureNpm();
 buildWasm();
 buildTypeScript();
-const pkg = join(root, "web", "core", "pkg");
+const wasmDir = join(root, "web", "core", "dist", "wasm");
 
 const rows = [];
 const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
 for (const flavor of flavors) {
   for (const file of ["gelenk_bg.wasm", "gelenk.js"]) {
-    const path = join(pkg, flavor.name, file);
+    const path = join(wasmDir, flavor.name, file);
     const bytes = readFileSync(path);
     rows.push([
       `size: ${flavor.name}/${file}`,

@@ -6,4 +6,4 @@ ensureNpm();
 buildWasm();
 buildTypeScript();
 buildEditor();
-console.log("\nbuilt: web/core/pkg (wasm), web/core/dist, web/player/dist, web/editor/dist");
+console.log("\nbuilt: web/core/dist (with the wasm builds in dist/wasm), web/player/dist, web/editor/dist");

@@ -90,14 +90,14 @@ export function ensureSystemPackages() {
   });
 }
 
-/** Builds both wasm flavors into web/core/pkg/<flavor>/ (optimized with wasm-opt). */
+/** Builds both wasm flavors into web/core/dist/wasm/<flavor>/ (optimized with wasm-opt). */
 export function buildWasm() {
   for (const flavor of flavors) {
     step(`building the wasm core (${flavor.name})`);
     run("cargo", ["build", "--release", "--target", wasmTriple, "-p", "gelenk-wasm", ...flavor.features], {
       cwd: coreRs,
     });
-    const out = join(root, "web", "core", "pkg", flavor.name);
+    const out = join(root, "web", "core", "dist", "wasm", flavor.name);
     mkdirSync(out, { recursive: true });
     const built = join(cargoTarget, wasmTriple, "release", "gelenk_wasm.wasm");
     // wasm-opt takes most of the time: skip both steps when cargo's output is unchanged.

@@ -12,5 +12,11 @@ export default defineConfig({
   preview: { host: "127.0.0.1", strictPort: true },
   // Pre-bundling would break the relative URL from the wasm glue to its .wasm file.
   optimizeDeps: { exclude: ["@gelenk/core", "@gelenk/player"] },
-  build: { outDir: here("dist"), emptyOutDir: true, target: "es2022" },
+  build: {
+    outDir: here("dist"),
+    emptyOutDir: true,
+    target: "es2022",
+    // The editor, and a plain page with the embeddable player.
+    rollupOptions: { input: { editor: here("index.html"), player: here("player.html") } },
+  },
 });

@@ -1,16 +1,16 @@
 // The shape shared by both wasm builds (WebGPU and WebGL2): they export the same API,
 // so the WebGPU build's generated types describe either.
-import type * as Wasm from "../pkg/webgpu/gelenk.js";
+import type * as Wasm from "../dist/wasm/webgpu/gelenk.js";
 
-export type { CanvasRenderer, Character, Project } from "../pkg/webgpu/gelenk.js";
+export type { CanvasRenderer, Character, Project } from "../dist/wasm/webgpu/gelenk.js";
 
 /** "webgpu": the default build; "webgl": the WebGL2 fallback build. */
 export type Flavor = "webgpu" | "webgl";
 
-/** A loaded core: the wasm module's exports plus its memory, for zero-copy reads. */
 /** The API of a wasm build, without its module initialisers. */
 export type CoreApi = Omit<typeof Wasm, "default" | "initSync">;
 
+/** A loaded core: the wasm module's exports plus its memory, for zero-copy reads. */
 export interface Core {
   readonly flavor: Flavor;
   readonly wasm: CoreApi;

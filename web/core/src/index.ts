@@ -34,7 +34,8 @@ export function loadCore(flavor?: Flavor): Promise<Core> {
 
 async function importFlavor(flavor: Flavor): Promise<Core> {
   // Literal paths, so bundlers see both builds and emit each as its own chunk.
-  const module = flavor === "webgpu" ? await import("../pkg/webgpu/gelenk.js") : await import("../pkg/webgl/gelenk.js");
+  const module =
+    flavor === "webgpu" ? await import("../dist/wasm/webgpu/gelenk.js") : await import("../dist/wasm/webgl/gelenk.js");
   const { memory } = await module.default();
   const wasm: CoreApi = module;
   return { flavor, wasm, memory };
