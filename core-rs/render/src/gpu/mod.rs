@@ -12,6 +12,23 @@ pub use offscreen::{render_png, Offscreen};
 pub use renderer::Renderer;
 pub use surface::SurfaceRenderer;
 
+/// Opens the device. Everything we draw fits WebGL2's limits, so ask for no more: the
+/// same device works on every backend.
+async fn open_device(
+    adapter: &wgpu::Adapter,
+    label: &str,
+) -> Result<(wgpu::Device, wgpu::Queue), crate::RenderError> {
+    adapter
+        .request_device(&wgpu::DeviceDescriptor {
+            label: Some(label),
+            required_limits: wgpu::Limits::downlevel_webgl2_defaults()
+                .using_resolution(adapter.limits()),
+            ..Default::default()
+        })
+        .await
+        .map_err(|e| crate::RenderError::Device(e.to_string()))
+}
+
 /// Which graphics API a renderer ended up on, for status lines and tests.
 pub fn backend_name(backend: wgpu::Backend) -> &'static str {
     match backend {

@@ -29,15 +29,7 @@ impl Offscreen {
                     "{e}; on Linux without a GPU install software Vulkan: apt-get install mesa-vulkan-drivers libvulkan1"
                 ))
             })?;
-        let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("gelenk offscreen"),
-                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
-                    .using_resolution(adapter.limits()),
-                ..Default::default()
-            })
-            .await
-            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let (device, queue) = super::open_device(&adapter, "gelenk offscreen").await?;
         let target = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen target"),
             size: wgpu::Extent3d {

@@ -24,16 +24,7 @@ impl SurfaceRenderer {
             })
             .await
             .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
-        let (device, queue) = adapter
-            .request_device(&wgpu::DeviceDescriptor {
-                label: Some("gelenk"),
-                // What we use fits WebGL2's limits, so ask for no more.
-                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
-                    .using_resolution(adapter.limits()),
-                ..Default::default()
-            })
-            .await
-            .map_err(|e| RenderError::Device(e.to_string()))?;
+        let (device, queue) = super::open_device(&adapter, "gelenk").await?;
         let mut config = surface
             .get_default_config(&adapter, width.max(1), height.max(1))
             .ok_or_else(|| RenderError::Surface("the adapter cannot present to it".into()))?;
