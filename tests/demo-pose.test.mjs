@@ -125,5 +125,5 @@ test("a damaged file is refused with a message that names the problem", () => {
   assert.throws(() => core.wasm.Project.load(bytes.subarray(0, bytes.length - 10)), /truncated/);
   assert.throws(() => core.wasm.Project.load(new TextEncoder().encode("hello")), /not a \.gelenk file/);
   const character = new core.wasm.Character(core.wasm.Project.load(bytes));
-  assert.throws(() => character.setAnimation("moonwalk", true), /no animation named 'moonwalk'/);
+  assert.throws(() => character.setAnimation("moonwalk", true), /no animation or blend space named 'moonwalk'/);
 });

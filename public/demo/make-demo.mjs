@@ -2,7 +2,8 @@
 // Draws the Gelenk demo character ("hero") and writes its project source:
 //
 //   hero/images/<part>.png   one RGBA8 PNG per body part, drawn upright (setup pose)
-//   hero/hero.json           the document: bones, slots, skin, images, a walk cycle
+//   hero/hero.json           the document: bones, slots, skin, images, the animations
+//                            walk, run and wave, and a walk–run blend space
 //
 // Everything is drawn procedurally here with a tiny anti-aliased signed-distance
 // rasterizer; no external art. The output is deterministic (same bytes every run).
@@ -603,30 +604,31 @@ function fileRegion(part) {
 }
 
 // ---------------------------------------------------------------------------
-// The walk cycle: keys are offsets from the setup pose. Each timeline samples a
-// smooth periodic curve every 1/8 s (linear interpolation in between), so the
-// swings ease in and out, and the last key (t = 1) equals the first.
+// The animations: keys are offsets from the setup pose. A sampled timeline evaluates
+// a smooth periodic curve of the cycle's phase u in [0, 1) at `steps` evenly spaced
+// keys (linear interpolation in between), so the swings ease in and out, and the last
+// key (u = 1) equals the first.
 // ---------------------------------------------------------------------------
 
 const DURATION = 1;
 const STEPS = 8;
 const TAU = 2 * Math.PI;
 
-function valueKeys(f) {
+function valueKeys(f, duration = DURATION, steps = STEPS) {
   const keys = [];
-  for (let i = 0; i <= STEPS; i++) {
-    const t = (i / STEPS) * DURATION;
-    keys.push({ time: round3(t), value: round3(f(i === STEPS ? 0 : t)) });
+  for (let i = 0; i <= steps; i++) {
+    const u = i / steps;
+    keys.push({ time: round3(u * duration), value: round3(f(i === steps ? 0 : u)) });
   }
   return keys;
 }
 
-function vectorKeys(f) {
+function vectorKeys(f, duration = DURATION, steps = STEPS) {
   const keys = [];
-  for (let i = 0; i <= STEPS; i++) {
-    const t = (i / STEPS) * DURATION;
-    const [x, y] = f(i === STEPS ? 0 : t);
-    keys.push({ time: round3(t), x: round3(x), y: round3(y) });
+  for (let i = 0; i <= steps; i++) {
+    const u = i / steps;
+    const [x, y] = f(i === steps ? 0 : u);
+    keys.push({ time: round3(u * duration), x: round3(x), y: round3(y) });
   }
   return keys;
 }
@@ -666,10 +668,106 @@ function walk() {
   bones.head = { rotate: valueKeys((t) => -3 * sin(t)) };
   // The cape lags behind the body's sway.
   bones.cape = { rotate: valueKeys((t) => 4 * sin(t - 0.125)) };
-  // BTreeMap order, so a Rust round trip writes the same file.
+  return { name: "walk", duration: DURATION, bones: sortedBones(bones) };
+}
+
+/** Bone timelines in BTreeMap order, so a Rust round trip writes the same file. */
+function sortedBones(bones) {
   const sorted = {};
   for (const k of Object.keys(bones).sort()) sorted[k] = bones[k];
-  return { name: "walk", duration: DURATION, bones: sorted };
+  return sorted;
+}
+
+// The run cycle has walk's phase layout (the left leg lifts in the first half, the right
+// leg in the second), so the two can be blended frame by frame in normalised time; every
+// swing is bigger. Sampled a little denser than walk, since the curves are steeper.
+const RUN_DURATION = 0.6;
+const RUN_STEPS = 12;
+
+function run() {
+  const bones = {};
+  const values = (f) => valueKeys(f, RUN_DURATION, RUN_STEPS);
+  const vectors = (f) => vectorKeys(f, RUN_DURATION, RUN_STEPS);
+  for (const [side, s, start] of [
+    ["left", 1, 0],
+    ["right", -1, 0.5],
+  ]) {
+    const lift = (u) => bump(u, start);
+    const otherLift = (u) => bump(u, 0.5 - start);
+    // The lifted leg foreshortens hard (thigh to 0.62) with the knee well out; the
+    // standing leg gives a little (the thigh to 0.95) as it takes the weight.
+    bones[`thigh_${side}`] = {
+      rotate: values((u) => -s * 13 * lift(u)),
+      scale: vectors((u) => [1 - 0.38 * lift(u) - 0.05 * otherLift(u), 1]),
+    };
+    bones[`shin_${side}`] = {
+      rotate: values((u) => s * 10 * lift(u)),
+      scale: vectors((u) => [1 - 0.2 * lift(u), 1]),
+    };
+    // Arms held a little out, elbows bent in towards the body; each arm swings out while
+    // the opposite leg lifts, and the elbow bends further as it does, a little late.
+    bones[`upper_arm_${side}`] = { rotate: values((u) => -s * (8 + 24 * otherLift(u))) };
+    bones[`forearm_${side}`] = { rotate: values((u) => s * (30 + 22 * otherLift(u - 0.08))) };
+  }
+  // Highest in the flight between steps (both legs long), lowest when the standing leg
+  // takes the weight mid-step: a 10 unit bob, twice per cycle.
+  bones.hip = { translate: vectors((u) => [-6 * sin(u), 6 - 10 * Math.abs(sin(u))]) };
+  bones.torso = { rotate: values((u) => 5 * sin(u)) };
+  bones.head = { rotate: values((u) => -6 * sin(u)) };
+  bones.cape = { rotate: values((u) => 8 * sin(u - 0.125)) };
+  return { name: "run", duration: RUN_DURATION, bones: sortedBones(bones) };
+}
+
+const smoothstep = (x) => x * x * (3 - 2 * x);
+
+/**
+ * The part [a, b] of the smoothstep curve, stretched to run from (0, 0) to (1, 1), as a
+ * cubic Bézier: a piece of a cubic is a cubic, and with x1 = 1/3, x2 = 2/3 the Bézier's
+ * x is the time itself, so y1 and y2 follow from the slopes at the ends.
+ */
+function smoothstepPiece(a, b) {
+  const slope = (x) => 6 * x * (1 - x) * ((b - a) / (smoothstep(b) - smoothstep(a)));
+  return [round3(1 / 3), round3(slope(a) / 3), round3(2 / 3), round3(1 - slope(b) / 3)];
+}
+
+/**
+ * Keys for a swing between centre + amp and centre − amp, `swings` times back and forth
+ * per cycle, with "smoothstep" keys at the extremes. The first extreme (centre + amp)
+ * comes `lag` seconds into the cycle (0 ≤ lag < a half swing); with a lag, the keys at
+ * 0 and at the end sit part-way through a swing, and Bézier pieces of the smoothstep
+ * curve keep that swing's motion unbroken. The last key equals the first.
+ */
+function swingKeys(duration, swings, centre, amp, lag = 0) {
+  const half = duration / (2 * swings);
+  const extreme = (k) => ({ time: round3(lag + k * half), value: round3(centre + (k % 2 ? -amp : amp)) });
+  const keys = [];
+  if (lag === 0) {
+    for (let k = 0; k <= 2 * swings; k++) keys.push({ ...extreme(k), curve: "smoothstep" });
+    delete keys[keys.length - 1].curve;
+    return keys;
+  }
+  // At time 0 the swing from extreme −1 (centre − amp) to extreme 0 is a way through.
+  const a = (half - lag) / half;
+  const start = round3(centre - amp + 2 * amp * smoothstep(a));
+  keys.push({ time: 0, value: start, curve: smoothstepPiece(a, 1) });
+  for (let k = 0; k < 2 * swings; k++) keys.push({ ...extreme(k), curve: "smoothstep" });
+  keys[keys.length - 1].curve = smoothstepPiece(0, a);
+  keys.push({ time: round3(duration), value: start });
+  return keys;
+}
+
+// A wave with the right arm, meant to be layered over walk (or run) with a bone mask on
+// the right arm, so it keys only those three bones. The arm is raised out to the side
+// and up; the forearm waves twice per cycle, the hand following a little late.
+const WAVE_DURATION = 1.2;
+
+function wave() {
+  const bones = {
+    upper_arm_right: { rotate: swingKeys(WAVE_DURATION, 2, 150, 4) },
+    forearm_right: { rotate: swingKeys(WAVE_DURATION, 2, 22, 25) },
+    hand_right: { rotate: swingKeys(WAVE_DURATION, 2, 0, 12, 0.075) },
+  };
+  return { name: "wave", duration: WAVE_DURATION, bones: sortedBones(bones) };
 }
 
 // ---------------------------------------------------------------------------
@@ -698,7 +796,18 @@ function main() {
     slots: DRAW_ORDER.map((name) => ({ name, bone: name, attachment: name })),
     skins: [{ name: "default", attachments }],
     images: DRAW_ORDER.map((name) => ({ name })),
-    animations: [walk()],
+    animations: [walk(), run(), wave()],
+    // Speed 0 walks, speed 1 runs; in between, the two blend in normalised time.
+    blendSpaces: [
+      {
+        name: "locomotion",
+        parameters: ["speed"],
+        points: [
+          { animation: "walk", at: [0] },
+          { animation: "run", at: [1] },
+        ],
+      },
+    ],
   };
   fs.writeFileSync(path.join(OUT_DIR, "hero.json"), `${JSON.stringify(doc, null, 2)}\n`);
 

@@ -11,22 +11,12 @@ pub struct Args {
 
 impl Args {
     /// `value_options` take a value (`--time 0.5`, `-o out.png`); `flags` take none.
-    pub fn parse(
-        argv: &[String],
-        value_options: &[&str],
-        flags: &[&str],
-    ) -> Result<Self, CliError> {
-        let mut args = Self {
-            positional: Vec::new(),
-            options: HashMap::new(),
-            flags: Vec::new(),
-        };
+    pub fn parse(argv: &[String], value_options: &[&str], flags: &[&str]) -> Result<Self, CliError> {
+        let mut args = Self { positional: Vec::new(), options: HashMap::new(), flags: Vec::new() };
         let mut it = argv.iter();
         while let Some(arg) = it.next() {
             if value_options.contains(&arg.as_str()) {
-                let value = it
-                    .next()
-                    .ok_or_else(|| CliError::Usage(format!("{arg} needs a value")))?;
+                let value = it.next().ok_or_else(|| CliError::Usage(format!("{arg} needs a value")))?;
                 args.options.insert(arg.clone(), value.clone());
             } else if flags.contains(&arg.as_str()) {
                 args.flags.push(arg.clone());
@@ -50,9 +40,7 @@ impl Args {
     pub fn number<T: std::str::FromStr>(&self, name: &str, default: T) -> Result<T, CliError> {
         match self.get(name) {
             None => Ok(default),
-            Some(v) => v
-                .parse()
-                .map_err(|_| CliError::Usage(format!("{name} expects a number, got '{v}'"))),
+            Some(v) => v.parse().map_err(|_| CliError::Usage(format!("{name} expects a number, got '{v}'"))),
         }
     }
 
@@ -61,10 +49,7 @@ impl Args {
         match self.positional.as_slice() {
             [one] => Ok(one),
             [] => Err(CliError::Usage("missing the input file".into())),
-            more => Err(CliError::Usage(format!(
-                "expected one input file, got {}",
-                more.len()
-            ))),
+            more => Err(CliError::Usage(format!("expected one input file, got {}", more.len()))),
         }
     }
 }

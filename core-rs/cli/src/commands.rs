@@ -27,24 +27,13 @@ pub enum CliError {
 }
 
 pub fn run(argv: &[String]) -> Result<(), CliError> {
-    let (command, rest) = argv
-        .split_first()
-        .ok_or_else(|| CliError::Usage("no command given".into()))?;
+    let (command, rest) = argv.split_first().ok_or_else(|| CliError::Usage("no command given".into()))?;
     match command.as_str() {
         "validate" => validate(&Args::parse(rest, &[], &[])?),
         "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json"])?),
-        "render" => render(&Args::parse(
-            rest,
-            &[
-                "--animation",
-                "--time",
-                "--width",
-                "--height",
-                "--background",
-                "-o",
-            ],
-            &[],
-        )?),
+        "render" => {
+            render(&Args::parse(rest, &["--animation", "--time", "--width", "--height", "--background", "-o"], &[])?)
+        }
         "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
@@ -55,24 +44,15 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
 }
 
 fn read(path: &str) -> Result<Vec<u8>, CliError> {
-    std::fs::read(path).map_err(|e| CliError::Io {
-        path: path.into(),
-        message: e.to_string(),
-    })
+    std::fs::read(path).map_err(|e| CliError::Io { path: path.into(), message: e.to_string() })
 }
 
 fn write(path: &str, bytes: &[u8]) -> Result<(), CliError> {
-    std::fs::write(path, bytes).map_err(|e| CliError::Io {
-        path: path.into(),
-        message: e.to_string(),
-    })
+    std::fs::write(path, bytes).map_err(|e| CliError::Io { path: path.into(), message: e.to_string() })
 }
 
 fn load(path: &str) -> Result<Document, CliError> {
-    Document::load(&read(path)?).map_err(|source| CliError::Load {
-        path: path.into(),
-        source,
-    })
+    Document::load(&read(path)?).map_err(|source| CliError::Load { path: path.into(), source })
 }
 
 fn validate(args: &Args) -> Result<(), CliError> {
@@ -97,11 +77,7 @@ fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
             let known: Vec<&str> = doc.animations.iter().map(|a| a.name.as_str()).collect();
             return Err(CliError::Input(format!(
                 "no animation named '{name}' (the file has: {})",
-                if known.is_empty() {
-                    "none".into()
-                } else {
-                    known.join(", ")
-                }
+                if known.is_empty() { "none".into() } else { known.join(", ") }
             )));
         }
     }
@@ -134,10 +110,7 @@ fn pose(args: &Args) -> Result<(), CliError> {
         });
         println!("{out:#}");
     } else {
-        println!(
-            "{:<24} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}",
-            "bone", "a", "b", "c", "d", "x", "y"
-        );
+        println!("{:<24} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}", "bone", "a", "b", "c", "d", "x", "y");
         for (bone, w) in doc.bones.iter().zip(instance.world_transforms()) {
             println!(
                 "{:<24} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>10.3} {:>10.3}",
@@ -156,25 +129,17 @@ fn parse_background(text: Option<&str>) -> Result<[f64; 4], CliError> {
     let value = u32::from_str_radix(hex, 16)
         .ok()
         .filter(|_| hex.len() == 6)
-        .ok_or_else(|| {
-            CliError::Usage(format!(
-                "--background expects 'transparent' or RRGGBB, got '{text}'"
-            ))
-        })?;
+        .ok_or_else(|| CliError::Usage(format!("--background expects 'transparent' or RRGGBB, got '{text}'")))?;
     let channel = |shift: u32| f64::from((value >> shift) & 0xff) / 255.0;
     Ok([channel(16), channel(8), channel(0), 1.0])
 }
 
 fn render(args: &Args) -> Result<(), CliError> {
-    let out = args
-        .get("-o")
-        .ok_or_else(|| CliError::Usage("render needs -o OUT.png".into()))?;
+    let out = args.get("-o").ok_or_else(|| CliError::Usage("render needs -o OUT.png".into()))?;
     let width: u32 = args.number("--width", 512)?;
     let height: u32 = args.number("--height", 512)?;
     if !(1..=8192).contains(&width) || !(1..=8192).contains(&height) {
-        return Err(CliError::Usage(
-            "--width and --height must be between 1 and 8192".into(),
-        ));
+        return Err(CliError::Usage("--width and --height must be between 1 and 8192".into()));
     }
     let background = parse_background(args.get("--background"))?;
     let (doc, instance) = posed(args)?;
@@ -184,36 +149,21 @@ fn render(args: &Args) -> Result<(), CliError> {
 
 fn pack(args: &Args) -> Result<(), CliError> {
     let input = args.input()?;
-    let out = args
-        .get("-o")
-        .ok_or_else(|| CliError::Usage("pack needs -o OUT.gelenk".into()))?;
+    let out = args.get("-o").ok_or_else(|| CliError::Usage("pack needs -o OUT.gelenk".into()))?;
     let json = read(input)?;
-    let file: FileDocument = serde_json::from_slice(&json).map_err(|e| CliError::Load {
-        path: input.into(),
-        source: LoadError::Json(e.to_string()),
-    })?;
+    let file: FileDocument = serde_json::from_slice(&json)
+        .map_err(|e| CliError::Load { path: input.into(), source: LoadError::Json(e.to_string()) })?;
     let dir = Path::new(input).parent().unwrap_or(Path::new("."));
     let pngs = file
         .images
         .iter()
-        .map(|img| {
-            read(
-                &dir.join("images")
-                    .join(format!("{}.png", img.name))
-                    .to_string_lossy(),
-            )
-        })
+        .map(|img| read(&dir.join("images").join(format!("{}.png", img.name)).to_string_lossy()))
         .collect::<Result<Vec<_>, _>>()?;
     let png_refs: Vec<&[u8]> = pngs.iter().map(Vec::as_slice).collect();
-    let bytes = Document::pack_file(&file, &png_refs).map_err(|source| CliError::Load {
-        path: input.into(),
-        source,
-    })?;
+    let bytes =
+        Document::pack_file(&file, &png_refs).map_err(|source| CliError::Load { path: input.into(), source })?;
     // Refuse to write a file that would not load.
-    Document::load(&bytes).map_err(|source| CliError::Load {
-        path: input.into(),
-        source,
-    })?;
+    Document::load(&bytes).map_err(|source| CliError::Load { path: input.into(), source })?;
     write(out, &bytes)?;
     println!("{out}: {} bytes", bytes.len());
     Ok(())

@@ -14,10 +14,7 @@ fn demo() -> PathBuf {
 }
 
 fn gelenk(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gelenk"))
-        .args(args)
-        .output()
-        .expect("the gelenk binary runs")
+    Command::new(env!("CARGO_BIN_EXE_gelenk")).args(args).output().expect("the gelenk binary runs")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -29,8 +26,7 @@ fn scratch(name: &str) -> PathBuf {
 /// The demo source with one change, packed into a file.
 fn demo_variant(name: &str, change: impl FnOnce(&mut FileDocument)) -> PathBuf {
     let source = repo().join("public/demo/hero");
-    let mut file: FileDocument =
-        serde_json::from_slice(&std::fs::read(source.join("hero.json")).unwrap()).unwrap();
+    let mut file: FileDocument = serde_json::from_slice(&std::fs::read(source.join("hero.json")).unwrap()).unwrap();
     change(&mut file);
     let pngs: Vec<Vec<u8>> = file
         .images
@@ -48,27 +44,15 @@ fn assert_fails_with(out: &Output, needle: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "expected failure, stderr: {stderr}");
     assert_eq!(stderr.trim_end().lines().count(), 1, "one line: {stderr}");
-    assert!(
-        stderr.contains(needle),
-        "{stderr:?} should mention {needle:?}"
-    );
+    assert!(stderr.contains(needle), "{stderr:?} should mention {needle:?}");
 }
 
 #[test]
 fn the_committed_demo_file_is_packed_from_its_source() {
     let out = scratch("repacked.gelenk");
     let source = repo().join("public/demo/hero/hero.json");
-    let run = gelenk(&[
-        "pack",
-        source.to_str().unwrap(),
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    let run = gelenk(&["pack", source.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     assert!(
         std::fs::read(out).unwrap() == std::fs::read(demo()).unwrap(),
         "public/demo/hero.gelenk is stale: run `npm run gelenk -- pack public/demo/hero/hero.json -o public/demo/hero.gelenk`"
@@ -87,10 +71,7 @@ fn validate_reports_a_truncated_file() {
     let bytes = std::fs::read(demo()).unwrap();
     let path = scratch("truncated.gelenk");
     std::fs::write(&path, &bytes[..bytes.len() / 2]).unwrap();
-    assert_fails_with(
-        &gelenk(&["validate", path.to_str().unwrap()]),
-        "file is truncated",
-    );
+    assert_fails_with(&gelenk(&["validate", path.to_str().unwrap()]), "file is truncated");
 }
 
 #[test]
@@ -100,7 +81,7 @@ fn validate_reports_a_missing_parent() {
     });
     assert_fails_with(
         &gelenk(&["validate", path.to_str().unwrap()]),
-        "bone 'torso' has parent 'nobody', which does not exist",
+        "bones.torso.parent: bone 'nobody' does not exist",
     );
 }
 
@@ -110,69 +91,41 @@ fn validate_reports_a_parent_cycle() {
         let hip = f.bones.iter_mut().find(|b| b.name == "hip").unwrap();
         hip.parent = Some("torso".into());
     });
-    assert_fails_with(&gelenk(&["validate", path.to_str().unwrap()]), "(a cycle: ");
+    assert_fails_with(
+        &gelenk(&["validate", path.to_str().unwrap()]),
+        "bones.torso.parent: 'hip' makes a cycle (hip → torso → hip)",
+    );
 }
 
 #[test]
 fn pose_prints_world_matrices_that_follow_the_animation() {
     let pose_at = |time: &str| -> serde_json::Value {
-        let out = gelenk(&[
-            "pose",
-            demo().to_str().unwrap(),
-            "--animation",
-            "walk",
-            "--time",
-            time,
-            "--json",
-        ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let out = gelenk(&["pose", demo().to_str().unwrap(), "--animation", "walk", "--time", time, "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         serde_json::from_slice(&out.stdout).unwrap()
     };
     let bone = |pose: &serde_json::Value, name: &str| -> serde_json::Value {
-        pose["bones"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|b| b["name"] == name)
-            .unwrap()
-            .clone()
+        pose["bones"].as_array().unwrap().iter().find(|b| b["name"] == name).unwrap().clone()
     };
     let early = pose_at("0.25");
     assert_eq!(early["bones"].as_array().unwrap().len(), 17);
     let root = bone(&early, "root");
-    for (key, want) in [
-        ("a", 1.0),
-        ("b", 0.0),
-        ("c", 0.0),
-        ("d", 1.0),
-        ("x", 0.0),
-        ("y", 0.0),
-    ] {
+    for (key, want) in [("a", 1.0), ("b", 0.0), ("c", 0.0), ("d", 1.0), ("x", 0.0), ("y", 0.0)] {
         assert_eq!(root[key].as_f64().unwrap(), want, "root.{key}");
     }
     // At 0.25 s the left thigh is lifted and shortened (scale 0.78 along the bone).
     let thigh = bone(&early, "thigh_left");
-    let length = thigh["a"]
-        .as_f64()
-        .unwrap()
-        .hypot(thigh["c"].as_f64().unwrap());
+    let length = thigh["a"].as_f64().unwrap().hypot(thigh["c"].as_f64().unwrap());
     assert!((length - 0.78).abs() < 1e-3, "thigh x-axis length {length}");
     let late = pose_at("0.75");
-    assert_ne!(
-        bone(&early, "hand_right")["x"],
-        bone(&late, "hand_right")["x"]
-    );
+    assert_ne!(bone(&early, "hand_right")["x"], bone(&late, "hand_right")["x"]);
 }
 
 #[test]
 fn pose_names_an_unknown_animation() {
     assert_fails_with(
         &gelenk(&["pose", demo().to_str().unwrap(), "--animation", "fly"]),
-        "no animation named 'fly' (the file has: walk)",
+        "no animation named 'fly' (the file has: walk, run, wave)",
     );
 }
 
@@ -193,14 +146,8 @@ fn render_writes_a_png_of_the_requested_size() {
         "-o",
         out.to_str().unwrap(),
     ]);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let image = image::load_from_memory(&std::fs::read(out).unwrap())
-        .unwrap()
-        .into_rgba8();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let image = image::load_from_memory(&std::fs::read(out).unwrap()).unwrap().into_rgba8();
     assert_eq!(image.dimensions(), (200, 240));
     // Transparent corners, an opaque torso in the middle.
     assert_eq!(image.get_pixel(0, 0)[3], 0);

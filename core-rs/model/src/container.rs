@@ -42,10 +42,7 @@ pub fn pack(chunks: &[Chunk<'_>]) -> Vec<u8> {
 pub fn unpack(bytes: &[u8]) -> Result<Vec<Chunk<'_>>, LoadError> {
     if bytes.len() < MAGIC.len() {
         return if MAGIC.starts_with(bytes) {
-            Err(LoadError::Truncated(format!(
-                "only {} bytes, shorter than the signature",
-                bytes.len()
-            )))
+            Err(LoadError::Truncated(format!("only {} bytes, shorter than the signature", bytes.len())))
         } else {
             Err(LoadError::NotGelenk)
         };
@@ -55,32 +52,20 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<Chunk<'_>>, LoadError> {
     }
     let version = read_u32(bytes, 8, "the container version")?;
     if version > CONTAINER_VERSION {
-        return Err(LoadError::TooNew {
-            what: "container",
-            found: version,
-            supported: CONTAINER_VERSION,
-        });
+        return Err(LoadError::TooNew { what: "container", found: version, supported: CONTAINER_VERSION });
     }
     let count = read_u32(bytes, 12, "the chunk count")? as usize;
     if count > MAX_CHUNKS {
-        return Err(LoadError::Malformed(format!(
-            "{count} chunks declared, more than the limit of {MAX_CHUNKS}"
-        )));
+        return Err(LoadError::Malformed(format!("{count} chunks declared, more than the limit of {MAX_CHUNKS}")));
     }
     let mut chunks = Vec::with_capacity(count);
     let mut at = HEADER_LEN;
     while chunks.len() < count {
         if at == bytes.len() {
-            return Err(LoadError::Truncated(format!(
-                "{count} chunks declared, the file ends after {}",
-                chunks.len()
-            )));
+            return Err(LoadError::Truncated(format!("{count} chunks declared, the file ends after {}", chunks.len())));
         }
         let header = bytes.get(at..at + 8).ok_or_else(|| {
-            LoadError::Truncated(format!(
-                "chunk header at byte {at} needs 8 bytes, {} remain",
-                bytes.len() - at
-            ))
+            LoadError::Truncated(format!("chunk header at byte {at} needs 8 bytes, {} remain", bytes.len() - at))
         })?;
         let tag = [header[0], header[1], header[2], header[3]];
         let len = read_u32(bytes, at + 4, "a chunk length")? as usize;
@@ -96,31 +81,18 @@ pub fn unpack(bytes: &[u8]) -> Result<Vec<Chunk<'_>>, LoadError> {
         at = start + len;
     }
     if at != bytes.len() {
-        return Err(LoadError::Malformed(format!(
-            "{} bytes after the last chunk",
-            bytes.len() - at
-        )));
+        return Err(LoadError::Malformed(format!("{} bytes after the last chunk", bytes.len() - at)));
     }
     Ok(chunks)
 }
 
 /// A tag as text for messages (non-printable bytes become '?').
 pub(crate) fn tag_name(tag: [u8; 4]) -> String {
-    tag.iter()
-        .map(|&b| {
-            if b.is_ascii_graphic() || b == b' ' {
-                b as char
-            } else {
-                '?'
-            }
-        })
-        .collect()
+    tag.iter().map(|&b| if b.is_ascii_graphic() || b == b' ' { b as char } else { '?' }).collect()
 }
 
 fn read_u32(bytes: &[u8], at: usize, what: &str) -> Result<u32, LoadError> {
-    let b = bytes
-        .get(at..at + 4)
-        .ok_or_else(|| LoadError::Truncated(format!("{what} at byte {at} is cut off")))?;
+    let b = bytes.get(at..at + 4).ok_or_else(|| LoadError::Truncated(format!("{what} at byte {at} is cut off")))?;
     Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
 }
 
@@ -130,26 +102,14 @@ mod tests {
 
     #[test]
     fn round_trips_chunks() {
-        let chunks = [
-            Chunk {
-                tag: *b"JSON",
-                data: b"{}",
-            },
-            Chunk {
-                tag: *b"IMG ",
-                data: &[1, 2, 3],
-            },
-        ];
+        let chunks = [Chunk { tag: *b"JSON", data: b"{}" }, Chunk { tag: *b"IMG ", data: &[1, 2, 3] }];
         let bytes = pack(&chunks);
         assert_eq!(unpack(&bytes).unwrap(), chunks);
     }
 
     #[test]
     fn every_truncation_is_reported_as_truncated() {
-        let bytes = pack(&[Chunk {
-            tag: *b"JSON",
-            data: b"{\"a\":1}",
-        }]);
+        let bytes = pack(&[Chunk { tag: *b"JSON", data: b"{\"a\":1}" }]);
         for cut in 1..bytes.len() {
             match unpack(&bytes[..cut]) {
                 Err(LoadError::Truncated(_)) => {}
@@ -163,9 +123,6 @@ mod tests {
         assert_eq!(unpack(b"\x89PNG\r\n\x1a\n...."), Err(LoadError::NotGelenk));
         let mut bytes = pack(&[]);
         bytes[8] = 9;
-        assert!(matches!(
-            unpack(&bytes),
-            Err(LoadError::TooNew { found: 9, .. })
-        ));
+        assert!(matches!(unpack(&bytes), Err(LoadError::TooNew { found: 9, .. })));
     }
 }

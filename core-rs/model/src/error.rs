@@ -9,17 +9,21 @@ pub enum LoadError {
     #[error("file is truncated: {0}")]
     Truncated(String),
     #[error("file was written by a newer Gelenk ({what} version {found}; this build reads up to {supported})")]
-    TooNew {
-        what: &'static str,
-        found: u32,
-        supported: u32,
-    },
+    TooNew { what: &'static str, found: u32, supported: u32 },
     #[error("malformed file: {0}")]
     Malformed(String),
     #[error("document JSON is invalid: {0}")]
     Json(String),
     #[error("image '{name}': {reason}")]
     Image { name: String, reason: String },
-    #[error("{0}")]
-    Invalid(String),
+    /// Every problem validation found, each as `path: what is wrong`.
+    #[error("{}", describe(.0))]
+    Invalid(Vec<String>),
+}
+
+fn describe(problems: &[String]) -> String {
+    match problems {
+        [one] => one.clone(),
+        many => format!("{} problems: {}", many.len(), many.join("; ")),
+    }
 }

@@ -17,8 +17,12 @@ fn is_one(v: &f32) -> bool {
     *v == 1.0
 }
 
+fn is_default<T: Default + PartialEq>(v: &T) -> bool {
+    *v == T::default()
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
 pub struct FileDocument {
     /// Always `"gelenk"`: tells a stray JSON file from ours.
     pub format: String,
@@ -34,8 +38,25 @@ pub struct FileDocument {
     /// Image names; the pixels are the `IMG ` chunks, in this order.
     #[serde(default)]
     pub images: Vec<FileImage>,
+    /// Event definitions: names with default payloads, keyed by animations.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<FileEvent>,
     #[serde(default)]
     pub animations: Vec<FileAnimation>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub blend_spaces: Vec<FileBlendSpace>,
+}
+
+/// How a bone takes its parent's transform; the modes and names of Spine 4.2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Inherit {
+    #[default]
+    Normal,
+    OnlyTranslation,
+    NoRotationOrReflection,
+    NoScale,
+    NoScaleOrReflection,
 }
 
 /// A bone's setup pose. Angles in degrees, counter-clockwise; the bone points along +x.
@@ -61,6 +82,18 @@ pub struct FileBone {
     pub shear_x: f32,
     #[serde(default, skip_serializing_if = "is_zero")]
     pub shear_y: f32,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub inherit: Inherit,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum BlendMode {
+    #[default]
+    Normal,
+    Additive,
+    Multiply,
+    Screen,
 }
 
 /// A slot: a place in the draw order, on a bone, showing one attachment at a time.
@@ -73,6 +106,17 @@ pub struct FileSlot {
     /// Name of the attachment shown in the setup pose, looked up in the active skin.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub attachment: Option<String>,
+    /// Tint as `RRGGBBAA` hex (default `ffffffff`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub color: Option<String>,
+    /// Optional dark tint as `RRGGBB` hex: the colour that black pixels take.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dark: Option<String>,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub blend: BlendMode,
+    /// Gaussian blur radius in document units.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub blur: f32,
 }
 
 /// A named set of attachments: slot name → attachment name → attachment.
@@ -118,20 +162,60 @@ pub struct FileImage {
     pub name: String,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// An event definition: its name and the payload used when a key gives none.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
+pub struct FileEvent {
+    pub name: String,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub int: i32,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub float: f32,
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub string: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
 pub struct FileAnimation {
     pub name: String,
     /// Length in seconds; defaults to the time of the last key.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub duration: Option<f32>,
     /// Bone name → its timelines.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub bones: BTreeMap<String, FileBoneTimelines>,
+    /// Slot name → its timelines.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub slots: BTreeMap<String, FileSlotTimelines>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub draw_order: Vec<FileDrawOrderKey>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<FileEventKey>,
 }
 
-/// Keys are offsets from the setup pose: rotation adds degrees, translation adds units,
-/// scale multiplies.
+/// How a value moves from one key to the next: `"linear"` (default), `"stepped"`,
+/// `"smoothstep"` (3x² − 2x³), or a CSS-style cubic Bézier `[x1, y1, x2, y2]`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(untagged)]
+pub enum FileCurve {
+    #[default]
+    #[serde(skip)]
+    Linear,
+    Named(CurveName),
+    Bezier([f32; 4]),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum CurveName {
+    Linear,
+    Stepped,
+    Smoothstep,
+}
+
+/// Keys are offsets from the setup pose: rotation and shear add degrees, translation
+/// adds units, scale multiplies.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct FileBoneTimelines {
@@ -141,6 +225,8 @@ pub struct FileBoneTimelines {
     pub translate: Vec<FileVectorKey>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub scale: Vec<FileVectorKey>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub shear: Vec<FileVectorKey>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -148,6 +234,8 @@ pub struct FileBoneTimelines {
 pub struct FileValueKey {
     pub time: f32,
     pub value: f32,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub curve: FileCurve,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -156,4 +244,77 @@ pub struct FileVectorKey {
     pub time: f32,
     pub x: f32,
     pub y: f32,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub curve: FileCurve,
+}
+
+/// Slot keys set absolute values (colours as hex, attachments by name).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct FileSlotTimelines {
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub color: Vec<FileColorKey>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub dark: Vec<FileColorKey>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub attachment: Vec<FileAttachmentKey>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileColorKey {
+    pub time: f32,
+    /// `RRGGBBAA` for `color`, `RRGGBB` for `dark`.
+    pub color: String,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub curve: FileCurve,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileAttachmentKey {
+    pub time: f32,
+    /// The attachment to show, or null to show none.
+    pub name: Option<String>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileDrawOrderKey {
+    pub time: f32,
+    /// Every slot name, back to front; null for the setup order.
+    pub order: Option<Vec<String>>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileEventKey {
+    pub time: f32,
+    /// An event defined in the document's `events`.
+    pub name: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub int: Option<i32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub float: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub string: Option<String>,
+}
+
+/// Animations placed at points of a 1D or 2D parameter space; a layer playing it blends
+/// them by the instance's parameter values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileBlendSpace {
+    pub name: String,
+    /// One or two instance parameter names.
+    pub parameters: Vec<String>,
+    pub points: Vec<FileBlendPoint>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileBlendPoint {
+    pub animation: String,
+    /// The point's coordinates, one per parameter.
+    pub at: Vec<f32>,
 }

@@ -18,34 +18,21 @@ pub struct ImageAsset {
 impl ImageAsset {
     /// Decodes a PNG, refusing images over [`MAX_IMAGE_SIDE`] before allocating pixels.
     pub fn from_png(name: &str, png: &[u8]) -> Result<Self, LoadError> {
-        let err = |reason: String| LoadError::Image {
-            name: name.to_owned(),
-            reason,
-        };
+        let err = |reason: String| LoadError::Image { name: name.to_owned(), reason };
         let mut decoder = image::codecs::png::PngDecoder::new(std::io::Cursor::new(png))
             .map_err(|e| err(format!("not a readable PNG ({e})")))?;
         let (width, height) = decoder.dimensions();
         if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
-            return Err(err(format!(
-                "size {width}×{height} is outside 1–{MAX_IMAGE_SIDE} pixels per side"
-            )));
+            return Err(err(format!("size {width}×{height} is outside 1–{MAX_IMAGE_SIDE} pixels per side")));
         }
         let mut limits = image::Limits::default();
         limits.max_alloc = Some(u64::from(MAX_IMAGE_SIDE) * u64::from(MAX_IMAGE_SIDE) * 8);
-        decoder
-            .set_limits(limits)
-            .map_err(|e| err(format!("too large to decode ({e})")))?;
-        let decoded = image::DynamicImage::from_decoder(decoder)
-            .map_err(|e| err(format!("PNG data is corrupt ({e})")))?;
+        decoder.set_limits(limits).map_err(|e| err(format!("too large to decode ({e})")))?;
+        let decoded =
+            image::DynamicImage::from_decoder(decoder).map_err(|e| err(format!("PNG data is corrupt ({e})")))?;
         let mut rgba = decoded.into_rgba8().into_raw();
         premultiply(&mut rgba);
-        Ok(Self {
-            name: name.to_owned(),
-            width,
-            height,
-            premultiplied_rgba: rgba,
-            png: png.to_vec(),
-        })
+        Ok(Self { name: name.to_owned(), width, height, premultiplied_rgba: rgba, png: png.to_vec() })
     }
 }
 

@@ -1,22 +1,23 @@
-//! The Gelenk document: setup data (skeleton, slots, skins, images, animations),
-//! the `.gelenk` container format, and validation.
+//! The Gelenk document: setup data (skeleton, slots, skins, images, animations, blend
+//! spaces), the `.gelenk` container format, and validation.
 //!
-//! Two layers: [`file`] holds the serde shapes that are written to disk (bones refer
-//! to each other by name, as artists read them), and [`Document`] is the validated,
+//! Two layers: [`file`] holds the serde shapes that are written to disk (things refer to
+//! each other by name, as artists read them), and [`Document`] is the validated,
 //! index-resolved form every other crate works with.
 
 mod container;
+mod curve;
 mod document;
 mod error;
 pub mod file;
 mod image_asset;
+mod validate;
 
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
-pub use document::{
-    Animation, Attachment, Bone, BoneTimeline, Document, RegionAttachment, Skin, Slot, Transform,
-    ValueKey, VectorKey,
-};
+pub use curve::Curve;
+pub use document::*;
 pub use error::LoadError;
+pub use file::Inherit;
 pub use image_asset::{ImageAsset, MAX_IMAGE_SIDE};
 
 /// Current version of the JSON document inside a `.gelenk` file.

@@ -1,111 +1,134 @@
-//! A document with a mistake is refused with a message that names the mistake.
+//! A document with mistakes is refused with every problem named, each with a path to it.
 
-use gelenk_model::file::{FileBone, FileDocument, FileImage, FileSlot};
-use gelenk_model::{Document, LoadError};
+use gelenk_model::file::FileDocument;
+use gelenk_model::{Curve, Document, LoadError};
 
-fn bone(name: &str, parent: Option<&str>) -> FileBone {
-    FileBone {
-        name: name.into(),
-        parent: parent.map(Into::into),
-        length: 10.0,
-        x: 0.0,
-        y: 0.0,
-        rotation: 0.0,
-        scale_x: 1.0,
-        scale_y: 1.0,
-        shear_x: 0.0,
-        shear_y: 0.0,
-    }
+/// Validates a document given as JSON (without images).
+fn load(json: &str) -> Result<Document, LoadError> {
+    let file: FileDocument = serde_json::from_str(json).expect("test JSON parses");
+    Document::from_file(file, &[])
 }
 
-fn doc(bones: Vec<FileBone>) -> FileDocument {
-    FileDocument {
-        format: "gelenk".into(),
-        version: 1,
-        name: "test".into(),
-        bones,
-        slots: vec![],
-        skins: vec![],
-        images: vec![],
-        animations: vec![],
+fn problems(json: &str) -> Vec<String> {
+    match load(json) {
+        Err(LoadError::Invalid(problems)) => problems,
+        other => panic!("expected validation problems, got {other:?}"),
     }
-}
-
-fn message(file: FileDocument) -> String {
-    Document::from_file(file, &[]).unwrap_err().to_string()
 }
 
 #[test]
 fn a_good_document_loads_with_parents_ordered_first() {
     // The child is listed before its parent; the update order still puts the parent first.
-    let d =
-        Document::from_file(doc(vec![bone("hand", Some("arm")), bone("arm", None)]), &[]).unwrap();
+    let d = load(r#"{"format":"gelenk","version":1,"bones":[{"name":"hand","parent":"arm"},{"name":"arm"}]}"#).unwrap();
     assert_eq!(d.bones[0].parent, Some(1));
     assert_eq!(d.update_order, vec![1, 0]);
 }
 
 #[test]
 fn a_missing_parent_is_named() {
-    let m = message(doc(vec![bone("arm", Some("shoulder"))]));
-    assert_eq!(m, "bone 'arm' has parent 'shoulder', which does not exist");
+    let p = problems(r#"{"format":"gelenk","version":1,"bones":[{"name":"arm","parent":"shoulder"}]}"#);
+    assert_eq!(p, ["bones.arm.parent: bone 'shoulder' does not exist"]);
 }
 
 #[test]
 fn a_parent_cycle_is_named_with_its_path() {
-    let m = message(doc(vec![
-        bone("root", None),
-        bone("a", Some("b")),
-        bone("b", Some("a")),
-    ]));
-    assert_eq!(m, "bone 'b' has parent 'a' (a cycle: a → b → a)");
-    let m = message(doc(vec![bone("arm", Some("arm"))]));
-    assert_eq!(m, "bone 'arm' has parent 'arm' (a cycle: arm → arm)");
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"root"},{"name":"a","parent":"b"},{"name":"b","parent":"a"}]}"#,
+    );
+    assert_eq!(p, ["bones.b.parent: 'a' makes a cycle (a → b → a)"]);
+    let p = problems(r#"{"format":"gelenk","version":1,"bones":[{"name":"arm","parent":"arm"}]}"#);
+    assert_eq!(p, ["bones.arm.parent: 'arm' makes a cycle (arm → arm)"]);
 }
 
 #[test]
-fn duplicate_names_and_dangling_references_are_named() {
-    let m = message(doc(vec![bone("arm", None), bone("arm", None)]));
-    assert!(m.contains("two bones are named 'arm'"), "{m}");
+fn every_problem_is_reported_with_its_path() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,
+            "bones":[{"name":"arm"},{"name":"arm"},{"name":"leg","x":1e39}],
+            "slots":[{"name":"sleeve","bone":"torso","color":"ff00"}],
+            "animations":[{"name":"walk","bones":{
+                "arm":{"rotate":[{"time":0,"value":0},{"time":-1,"value":5}]},
+                "tail":{"rotate":[{"time":0,"value":0}]}},
+              "events":[{"time":0.5,"name":"step"}]}]}"#,
+    );
+    let expected = [
+        "bones.arm: the name is used twice; names must be unique",
+        "bones.leg: inf is not a finite number",
+        "slots.sleeve.bone: bone 'torso' does not exist",
+        "slots.sleeve.color: 'ff00' is not a RRGGBBAA hex colour",
+        "animations.walk.bones.arm.rotate[1].time: -1; times must be finite and not negative",
+        "animations.walk.bones.tail: no bone has this name",
+        "animations.walk.events[0].name: event 'step' is not defined in events",
+    ];
+    for e in expected {
+        assert!(p.iter().any(|x| x == e), "missing {e:?} in {p:#?}");
+    }
+    assert_eq!(p.len(), expected.len(), "{p:#?}");
+    let message =
+        load(r#"{"format":"gelenk","version":1,"bones":[{"name":"a","parent":"x"},{"name":"b","parent":"y"}]}"#)
+            .unwrap_err()
+            .to_string();
+    assert_eq!(message, "2 problems: bones.a.parent: bone 'x' does not exist; bones.b.parent: bone 'y' does not exist");
+}
 
-    let mut d = doc(vec![bone("arm", None)]);
-    d.slots.push(FileSlot {
-        name: "sleeve".into(),
-        bone: "leg".into(),
-        attachment: None,
-    });
+#[test]
+fn keys_out_of_order_are_sorted_and_curves_are_read() {
+    let d = load(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"arm"}],
+            "animations":[{"name":"wave","bones":{"arm":{"rotate":[
+                {"time":1,"value":10,"curve":"stepped"},
+                {"time":0,"value":0,"curve":[0.25,0.1,0.25,1]},
+                {"time":2,"value":0,"curve":"smoothstep"}]}}}]}"#,
+    )
+    .unwrap();
+    let keys = &d.animations[0].bones[0].rotate;
+    assert_eq!(keys.iter().map(|k| k.time).collect::<Vec<_>>(), [0.0, 1.0, 2.0]);
+    assert_eq!(keys[0].curve, Curve::Bezier { x1: 0.25, y1: 0.1, x2: 0.25, y2: 1.0 });
+    assert_eq!(keys[1].curve, Curve::Stepped);
+    assert_eq!(keys[2].curve, Curve::Smoothstep);
+    assert_eq!(d.animations[0].duration, 2.0, "duration defaults to the last key");
+}
+
+#[test]
+fn bezier_control_points_must_keep_time_running_forwards() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"arm"}],
+            "animations":[{"name":"a","bones":{"arm":{"rotate":[{"time":0,"value":0,"curve":[1.5,0,0.5,1]}]}}}]}"#,
+    );
     assert_eq!(
-        message(d),
-        "slot 'sleeve' is on bone 'leg', which does not exist"
+        p,
+        ["animations.a.bones.arm.rotate[0].curve: Bézier x1 and x2 must lie in [0, 1] so that time runs forwards"]
+    );
+}
+
+#[test]
+fn blend_spaces_are_checked() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"animations":[{"name":"walk"}],
+            "blendSpaces":[{"name":"move","parameters":["speed"],
+              "points":[{"animation":"walk","at":[0]},{"animation":"fly","at":[1]},{"animation":"walk","at":[0,1]}]}]}"#,
+    );
+    assert_eq!(
+        p,
+        [
+            "blendSpaces.move.points[1].animation: animation 'fly' does not exist",
+            "blendSpaces.move.points[2].at: needs 1 coordinates"
+        ]
     );
 }
 
 #[test]
 fn image_chunks_must_match_the_image_list() {
-    let mut d = doc(vec![]);
-    d.images.push(FileImage {
-        name: "head".into(),
-    });
-    let e = Document::from_file(d, &[]).unwrap_err();
+    let file: FileDocument =
+        serde_json::from_str(r#"{"format":"gelenk","version":1,"images":[{"name":"head"}]}"#).unwrap();
+    let e = Document::from_file(file, &[]).unwrap_err();
     assert!(matches!(e, LoadError::Malformed(_)), "{e}");
 }
 
 #[test]
 fn newer_versions_and_foreign_json_are_refused() {
-    let mut d = doc(vec![]);
-    d.version = 7;
-    assert_eq!(
-        message(d),
-        "file was written by a newer Gelenk (document version 7; this build reads up to 1)"
-    );
-    let bytes = Document::pack_file(&doc(vec![]), &[]).unwrap();
-    assert!(Document::load(&bytes).is_ok());
-    let json = br#"{"format":"other","version":1}"#;
-    let bytes = gelenk_model::pack(&[gelenk_model::Chunk {
-        tag: *b"JSON",
-        data: json,
-    }]);
-    assert!(Document::load(&bytes)
-        .unwrap_err()
-        .to_string()
-        .contains("expected \"gelenk\""));
+    let e = load(r#"{"format":"gelenk","version":7}"#).unwrap_err();
+    assert_eq!(e.to_string(), "file was written by a newer Gelenk (document version 7; this build reads up to 1)");
+    let e = load(r#"{"format":"other","version":1}"#).unwrap_err();
+    assert!(e.to_string().contains("expected \"gelenk\""), "{e}");
 }

@@ -1,78 +1,18 @@
-//! The per-instance runtime: one playing character. Holds the local pose, plays an
-//! animation, and computes world transforms by forward kinematics in the document's
-//! dependency order, into a flat buffer that callers (wasm, the renderer) read directly.
+//! The per-instance runtime: one playing character. An [`Instance`] holds its mixer,
+//! local pose and world transforms; many instances share one document. World transforms
+//! are computed by forward kinematics in the document's dependency order (with Spine
+//! 4.2's inherit modes) into a flat buffer that callers (wasm, the renderer) read in place.
 
-use gelenk_model::{Document, Transform};
+mod affine;
+mod geometry;
+mod query;
 
-/// A bone's world transform: maps a point (px, py) in the bone's space to
-/// (a·px + b·py + x, c·px + d·py + y) in world space (y-up).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Affine {
-    pub a: f32,
-    pub b: f32,
-    pub c: f32,
-    pub d: f32,
-    pub x: f32,
-    pub y: f32,
-}
+pub use affine::{sin_cos_degrees, Affine};
+pub use geometry::region_corners;
+pub use query::{pick_bone, pick_slot, pose_bounds};
 
-impl Affine {
-    pub const IDENTITY: Self = Self {
-        a: 1.0,
-        b: 0.0,
-        c: 0.0,
-        d: 1.0,
-        x: 0.0,
-        y: 0.0,
-    };
-
-    /// The matrix of a local transform: rotation and shear in degrees, then scale.
-    pub fn from_local(t: &Transform) -> Self {
-        // The y axis sits at rotation + 90° + shear Y: cos(θ + 90°) = −sin θ, sin(θ + 90°) = cos θ.
-        let (sin_x, cos_x) = sin_cos_degrees(t.rotation + t.shear_x);
-        let (sin_y, cos_y) = sin_cos_degrees(t.rotation + t.shear_y);
-        Self {
-            a: cos_x * t.scale_x,
-            b: -sin_y * t.scale_y,
-            c: sin_x * t.scale_x,
-            d: cos_y * t.scale_y,
-            x: t.x,
-            y: t.y,
-        }
-    }
-
-    /// `self × child`: the child's transform expressed in this transform's parent space.
-    pub fn then(&self, child: &Self) -> Self {
-        Self {
-            a: self.a * child.a + self.b * child.c,
-            b: self.a * child.b + self.b * child.d,
-            c: self.c * child.a + self.d * child.c,
-            d: self.c * child.b + self.d * child.d,
-            x: self.a * child.x + self.b * child.y + self.x,
-            y: self.c * child.x + self.d * child.y + self.y,
-        }
-    }
-
-    pub fn apply(&self, px: f32, py: f32) -> (f32, f32) {
-        (
-            self.a * px + self.b * py + self.x,
-            self.c * px + self.d * py + self.y,
-        )
-    }
-}
-
-/// Sine and cosine of an angle in degrees, exact at multiples of 90° so that upright and
-/// axis-aligned bones get clean matrices (f32 `cos(π/2)` is not 0).
-pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
-    let d = degrees.rem_euclid(360.0);
-    match d {
-        0.0 => (0.0, 1.0),
-        90.0 => (1.0, 0.0),
-        180.0 => (0.0, -1.0),
-        270.0 => (-1.0, 0.0),
-        _ => d.to_radians().sin_cos(),
-    }
-}
+use gelenk_anim::{LocalPose, Mixer, PlayOptions, Source};
+use gelenk_model::{Document, Inherit};
 
 /// Floats per bone in [`Instance::world_buffer`]: a, b, c, d, x, y.
 pub const WORLD_STRIDE: usize = 6;
@@ -80,72 +20,90 @@ pub const WORLD_STRIDE: usize = 6;
 /// One playing character over a shared document.
 #[derive(Debug, Clone)]
 pub struct Instance {
-    setup: Vec<Transform>,
-    local: Vec<Transform>,
+    mixer: Mixer,
+    local: LocalPose,
     world: Vec<Affine>,
     world_buffer: Vec<f32>,
-    animation: Option<usize>,
-    looping: bool,
-    time: f32,
+    skin: Option<usize>,
 }
 
 impl Instance {
     pub fn new(doc: &Document) -> Self {
-        let setup: Vec<Transform> = doc.bones.iter().map(|b| b.setup).collect();
         let mut instance = Self {
-            local: setup.clone(),
-            setup,
+            mixer: Mixer::new(doc),
+            local: LocalPose::setup(doc),
             world: vec![Affine::IDENTITY; doc.bones.len()],
             world_buffer: vec![0.0; doc.bones.len() * WORLD_STRIDE],
-            animation: None,
-            looping: true,
-            time: 0.0,
+            skin: None,
         };
         instance.update(doc);
         instance
     }
 
-    /// Plays the named animation from time 0; `None` shows the setup pose.
+    pub fn mixer(&self) -> &Mixer {
+        &self.mixer
+    }
+
+    pub fn mixer_mut(&mut self) -> &mut Mixer {
+        &mut self.mixer
+    }
+
+    /// Plays the named animation or blend space on layer 0 from its start, looping or
+    /// not; `None` shows the setup pose. False when the name is unknown.
     pub fn set_animation(&mut self, doc: &Document, name: Option<&str>, looping: bool) -> bool {
-        let index = match name {
-            None => None,
-            Some(n) => match doc.animations.iter().position(|a| a.name == n) {
-                Some(i) => Some(i),
-                None => return false,
-            },
+        let Some(name) = name else {
+            self.mixer.clear(0);
+            return true;
         };
-        self.animation = index;
-        self.looping = looping;
-        self.time = 0.0;
-        true
-    }
-
-    pub fn time(&self) -> f32 {
-        self.time
-    }
-
-    pub fn set_time(&mut self, time: f32) {
-        self.time = if time.is_finite() { time } else { 0.0 };
-    }
-
-    pub fn advance(&mut self, dt: f32) {
-        self.set_time(self.time + dt);
-    }
-
-    /// Evaluates the pose at the current time and refreshes the world transforms.
-    pub fn update(&mut self, doc: &Document) {
-        self.local.copy_from_slice(&self.setup);
-        if let Some(anim) = self.animation.and_then(|i| doc.animations.get(i)) {
-            let t = gelenk_anim::animation_time(anim, self.time, self.looping);
-            gelenk_anim::apply(anim, t, &self.setup, &mut self.local);
+        match find_source(doc, name) {
+            Some(source) => {
+                let options = PlayOptions { looping, ..PlayOptions::default() };
+                self.mixer.set(0, source, options);
+                true
+            }
+            None => false,
         }
+    }
+
+    /// Layer 0's time (seconds, or cycles for a blend space).
+    pub fn time(&self) -> f32 {
+        self.mixer.time(0).unwrap_or(0.0)
+    }
+
+    /// Jumps layer 0 to `time` without firing events.
+    pub fn set_time(&mut self, time: f32) {
+        self.mixer.seek(0, time);
+    }
+
+    /// Moves every layer forward by `dt` seconds (firing events into the mixer).
+    pub fn advance(&mut self, doc: &Document, dt: f32) {
+        self.mixer.advance(doc, dt);
+    }
+
+    pub fn skin(&self) -> Option<usize> {
+        self.skin
+    }
+
+    /// Switches the skin (by index into the document's skins); `None` uses the default.
+    pub fn set_skin(&mut self, skin: Option<usize>) {
+        self.skin = skin;
+    }
+
+    pub fn local(&self) -> &LocalPose {
+        &self.local
+    }
+
+    /// Evaluates the mixer and refreshes the world transforms.
+    pub fn update(&mut self, doc: &Document) {
+        self.mixer.apply(doc, &mut self.local);
         for &i in &doc.update_order {
-            let local = Affine::from_local(&self.local[i]);
-            self.world[i] = match doc.bones[i].parent {
-                Some(p) => self.world[p].then(&local),
-                None => local,
+            let bone = &doc.bones[i];
+            let local = &self.local.bones[i];
+            let w = match bone.parent {
+                Some(p) => child_world(&self.world[p], local, bone.inherit),
+                None => Affine::from_local(local),
             };
-            let w = self.world[i];
+            self.world[i] = w;
             self.world_buffer[i * WORLD_STRIDE..(i + 1) * WORLD_STRIDE]
                 .copy_from_slice(&[w.a, w.b, w.c, w.d, w.x, w.y]);
         }
@@ -163,45 +121,77 @@ impl Instance {
     pub fn world_buffer(&self) -> &[f32] {
         &self.world_buffer
     }
+
+    /// Where a bone's origin is in the world (e.g. to attach a prop to a hand).
+    pub fn bone_world_position(&self, bone: usize) -> Option<[f32; 2]> {
+        self.world.get(bone).map(|w| [w.x, w.y])
+    }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+/// An animation (first) or a blend space with this name.
+pub fn find_source(doc: &Document, name: &str) -> Option<Source> {
+    doc.animation_index(name).map(Source::Animation).or_else(|| doc.blend_space_index(name).map(Source::BlendSpace))
+}
 
-    fn close(a: f32, b: f32) -> bool {
-        (a - b).abs() < 1e-5
-    }
-
-    #[test]
-    fn rotation_and_scale_compose_like_a_matrix() {
-        let t = Transform {
-            x: 3.0,
-            y: 4.0,
-            rotation: 90.0,
-            scale_x: 2.0,
-            ..Transform::default()
-        };
-        let m = Affine::from_local(&t);
-        let (x, y) = m.apply(1.0, 0.0);
-        assert!(close(x, 3.0) && close(y, 6.0), "({x}, {y})");
-        let (x, y) = m.apply(0.0, 1.0);
-        assert!(close(x, 2.0) && close(y, 4.0), "({x}, {y})");
-    }
-
-    #[test]
-    fn child_world_is_parent_times_child() {
-        let parent = Affine::from_local(&Transform {
-            x: 10.0,
-            rotation: 90.0,
-            ..Transform::default()
-        });
-        let child = Affine::from_local(&Transform {
-            x: 5.0,
-            ..Transform::default()
-        });
-        let w = parent.then(&child);
-        assert!(close(w.x, 10.0) && close(w.y, 5.0), "{w:?}");
-        assert!(close(w.a, 0.0) && close(w.c, 1.0), "{w:?}");
+/// A child's world transform from its parent's and its local transform, following the
+/// inherit mode exactly as Spine 4.2 does (with a skeleton scale of 1).
+pub fn child_world(parent: &Affine, local: &gelenk_model::Transform, inherit: Inherit) -> Affine {
+    let (mut pa, mut pb, mut pc, mut pd) = (parent.a, parent.b, parent.c, parent.d);
+    let x = pa * local.x + pb * local.y + parent.x;
+    let y = pc * local.x + pd * local.y + parent.y;
+    match inherit {
+        Inherit::Normal => {
+            let l = Affine::from_local(local);
+            Affine {
+                a: pa * l.a + pb * l.c,
+                b: pa * l.b + pb * l.d,
+                c: pc * l.a + pd * l.c,
+                d: pc * l.b + pd * l.d,
+                x,
+                y,
+            }
+        }
+        Inherit::OnlyTranslation => Affine { x, y, ..Affine::from_local(local) },
+        Inherit::NoRotationOrReflection => {
+            let mut s = pa * pa + pc * pc;
+            let parent_rotation = if s > 0.0001 {
+                s = (pa * pd - pb * pc).abs() / s;
+                pb = pc * s;
+                pd = pa * s;
+                pc.atan2(pa).to_degrees()
+            } else {
+                pa = 0.0;
+                pc = 0.0;
+                90.0 - pd.atan2(pb).to_degrees()
+            };
+            let (sin_x, cos_x) = sin_cos_degrees(local.rotation + local.shear_x - parent_rotation);
+            let (sin_y, cos_y) = sin_cos_degrees(local.rotation + local.shear_y - parent_rotation + 90.0);
+            let (la, lb) = (cos_x * local.scale_x, cos_y * local.scale_y);
+            let (lc, ld) = (sin_x * local.scale_x, sin_y * local.scale_y);
+            Affine { a: pa * la - pb * lc, b: pa * lb - pb * ld, c: pc * la + pd * lc, d: pc * lb + pd * ld, x, y }
+        }
+        Inherit::NoScale | Inherit::NoScaleOrReflection => {
+            let (sin, cos) = sin_cos_degrees(local.rotation);
+            let mut za = pa * cos + pb * sin;
+            let mut zc = pc * cos + pd * sin;
+            let mut s = (za * za + zc * zc).sqrt();
+            if s > 0.00001 {
+                s = 1.0 / s;
+            }
+            za *= s;
+            zc *= s;
+            s = (za * za + zc * zc).sqrt();
+            if inherit == Inherit::NoScale && pa * pd - pb * pc < 0.0 {
+                s = -s;
+            }
+            let r = std::f32::consts::FRAC_PI_2 + zc.atan2(za);
+            let zb = r.cos() * s;
+            let zd = r.sin() * s;
+            let (sin_x, cos_x) = sin_cos_degrees(local.shear_x);
+            let (sin_y, cos_y) = sin_cos_degrees(90.0 + local.shear_y);
+            let (la, lb) = (cos_x * local.scale_x, cos_y * local.scale_y);
+            let (lc, ld) = (sin_x * local.scale_x, sin_y * local.scale_y);
+            Affine { a: za * la + zb * lc, b: za * lb + zb * ld, c: zc * la + zd * lc, d: zc * lb + zd * ld, x, y }
+        }
     }
 }

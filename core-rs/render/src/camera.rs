@@ -6,10 +6,7 @@ pub struct Bounds {
 }
 
 impl Bounds {
-    pub const EMPTY: Self = Self {
-        min: [f32::INFINITY; 2],
-        max: [f32::NEG_INFINITY; 2],
-    };
+    pub const EMPTY: Self = Self { min: [f32::INFINITY; 2], max: [f32::NEG_INFINITY; 2] };
 
     pub fn include(&mut self, p: [f32; 2]) {
         self.min = [self.min[0].min(p[0]), self.min[1].min(p[1])];
@@ -21,10 +18,7 @@ impl Bounds {
     }
 
     pub fn center(&self) -> [f32; 2] {
-        [
-            (self.min[0] + self.max[0]) / 2.0,
-            (self.min[1] + self.max[1]) / 2.0,
-        ]
+        [(self.min[0] + self.max[0]) / 2.0, (self.min[1] + self.max[1]) / 2.0]
     }
 
     pub fn size(&self) -> [f32; 2] {
@@ -48,17 +42,9 @@ impl Camera {
         let (w, h) = (width.max(1) as f32, height.max(1) as f32);
         let [bw, bh] = bounds.size();
         let free = |px: f32| (px - 2.0 * padding).max(1.0);
-        let zoom = if bounds.is_empty() || bw <= 0.0 || bh <= 0.0 {
-            1.0
-        } else {
-            (free(w) / bw).min(free(h) / bh)
-        };
+        let zoom = if bounds.is_empty() || bw <= 0.0 || bh <= 0.0 { 1.0 } else { (free(w) / bw).min(free(h) / bh) };
         Self {
-            center: if bounds.is_empty() {
-                [0.0, 0.0]
-            } else {
-                bounds.center()
-            },
+            center: if bounds.is_empty() { [0.0, 0.0] } else { bounds.center() },
             pixels_per_unit: zoom,
             width: width.max(1),
             height: height.max(1),
@@ -88,10 +74,7 @@ mod tests {
 
     #[test]
     fn fit_centres_and_keeps_the_aspect() {
-        let b = Bounds {
-            min: [0.0, 0.0],
-            max: [100.0, 200.0],
-        };
+        let b = Bounds { min: [0.0, 0.0], max: [100.0, 200.0] };
         let cam = Camera::fit(&b, 400, 400, 0.0);
         assert_eq!(cam.pixels_per_unit, 2.0);
         assert_eq!(cam.to_pixels([50.0, 100.0]), [200.0, 200.0]);

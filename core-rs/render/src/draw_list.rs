@@ -1,6 +1,6 @@
 use crate::Bounds;
-use gelenk_model::{Attachment, Document, RegionAttachment};
-use gelenk_pose::{Affine, Instance};
+use gelenk_model::{Attachment, BlendMode, Document};
+use gelenk_pose::{region_corners, Instance};
 
 /// One corner of a textured triangle. `color` is a premultiplied RGBA tint.
 #[repr(C)]
@@ -9,11 +9,6 @@ pub struct Vertex {
     pub position: [f32; 2],
     pub uv: [f32; 2],
     pub color: [f32; 4],
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BlendMode {
-    Normal,
 }
 
 /// A run of indices drawn with one image and blend mode: one draw call.
@@ -38,54 +33,41 @@ impl DrawList {
         Self::default()
     }
 
-    /// Fills the list with the instance's visible attachments, slot by slot.
+    /// Fills the list with the instance's visible attachments, in its draw order.
     pub fn build(&mut self, doc: &Document, instance: &Instance) {
         self.vertices.clear();
         self.indices.clear();
         self.batches.clear();
-        for (slot_index, slot) in doc.slots.iter().enumerate() {
+        let pose = instance.local();
+        for &slot_index in &pose.draw_order {
+            let (Some(slot), Some(state)) = (doc.slots.get(slot_index), pose.slots.get(slot_index)) else {
+                continue;
+            };
             let Some(bone) = instance.world(slot.bone) else {
                 continue;
             };
-            match doc.setup_attachment(slot_index) {
-                Some(Attachment::Region(region)) => self.push_region(bone, region),
-                None => {}
+            let Some(attachment) =
+                state.attachment.and_then(|name| doc.find_attachment(instance.skin(), slot_index, name))
+            else {
+                continue;
+            };
+            // Premultiply the slot's tint, as the textures are.
+            let [r, g, b, a] = state.color;
+            let color = [r * a, g * a, b * a, a];
+            match attachment {
+                Attachment::Region(region) => {
+                    let base = self.vertices.len() as u32;
+                    for (position, uv) in region_corners(bone, region) {
+                        self.vertices.push(Vertex { position, uv, color });
+                    }
+                    self.push_triangles(
+                        region.image,
+                        slot.blend,
+                        &[base, base + 1, base + 2, base, base + 2, base + 3],
+                    );
+                }
             }
         }
-    }
-
-    fn push_region(&mut self, bone: &Affine, region: &RegionAttachment) {
-        let local = Affine::from_local(&gelenk_model::Transform {
-            x: region.x,
-            y: region.y,
-            rotation: region.rotation,
-            scale_x: region.scale_x,
-            scale_y: region.scale_y,
-            ..Default::default()
-        });
-        let m = bone.then(&local);
-        let (hw, hh) = (region.width / 2.0, region.height / 2.0);
-        // Image rows run top to bottom, so the top-left corner (+y in world) has v = 0.
-        let corners = [
-            (-hw, hh, [0.0, 0.0]),
-            (hw, hh, [1.0, 0.0]),
-            (hw, -hh, [1.0, 1.0]),
-            (-hw, -hh, [0.0, 1.0]),
-        ];
-        let base = self.vertices.len() as u32;
-        for (x, y, uv) in corners {
-            let (px, py) = m.apply(x, y);
-            self.vertices.push(Vertex {
-                position: [px, py],
-                uv,
-                color: [1.0; 4],
-            });
-        }
-        self.push_triangles(
-            region.image,
-            BlendMode::Normal,
-            &[base, base + 1, base + 2, base, base + 2, base + 3],
-        );
     }
 
     /// Appends triangles, extending the last batch when image and blend mode match.
@@ -95,12 +77,7 @@ impl DrawList {
         let count = indices.len() as u32;
         match self.batches.last_mut() {
             Some(b) if b.image == image && b.blend == blend => b.index_count += count,
-            _ => self.batches.push(Batch {
-                image,
-                blend,
-                first_index,
-                index_count: count,
-            }),
+            _ => self.batches.push(Batch { image, blend, first_index, index_count: count }),
         }
     }
 

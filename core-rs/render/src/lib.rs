@@ -9,7 +9,8 @@ pub mod gpu;
 mod png;
 
 pub use camera::{Bounds, Camera};
-pub use draw_list::{Batch, BlendMode, DrawList, Vertex};
+pub use draw_list::{Batch, DrawList, Vertex};
+pub use gelenk_model::BlendMode;
 pub use png::encode_png;
 
 use gelenk_model::Document;

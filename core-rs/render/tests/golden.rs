@@ -16,33 +16,20 @@ fn manifest() -> &'static Path {
 }
 
 fn check_golden(case: &str, png: &[u8]) {
-    let expected_path = manifest()
-        .join("tests/golden")
-        .join(case)
-        .join("expected.png");
+    let expected_path = manifest().join("tests/golden").join(case).join("expected.png");
     if std::env::var_os("GELENK_UPDATE_GOLDEN").is_some() {
         std::fs::create_dir_all(expected_path.parent().unwrap()).unwrap();
         std::fs::write(&expected_path, png).unwrap();
         return;
     }
     let actual = image::load_from_memory(png).unwrap().into_rgba8();
-    let expected = image::open(&expected_path)
-        .unwrap_or_else(|e| panic!("{}: {e}", expected_path.display()))
-        .into_rgba8();
+    let expected =
+        image::open(&expected_path).unwrap_or_else(|e| panic!("{}: {e}", expected_path.display())).into_rgba8();
     assert_eq!(actual.dimensions(), expected.dimensions(), "{case}: size");
     let mut diff = image::RgbaImage::new(actual.width(), actual.height());
     let mut differing = 0usize;
-    for ((a, e), d) in actual
-        .pixels()
-        .zip(expected.pixels())
-        .zip(diff.pixels_mut())
-    {
-        let worst =
-            a.0.iter()
-                .zip(e.0)
-                .map(|(x, y)| x.abs_diff(y))
-                .max()
-                .unwrap_or(0);
+    for ((a, e), d) in actual.pixels().zip(expected.pixels()).zip(diff.pixels_mut()) {
+        let worst = a.0.iter().zip(e.0).map(|(x, y)| x.abs_diff(y)).max().unwrap_or(0);
         if worst > CHANNEL_TOLERANCE {
             differing += 1;
             *d = image::Rgba([255, 0, 255, 255]);

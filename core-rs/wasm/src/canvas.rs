@@ -18,23 +18,15 @@ impl CanvasRenderer {
     /// Opens the GPU for `canvas`, sized to its current `width × height` in pixels.
     pub async fn create(canvas: HtmlCanvasElement) -> Result<CanvasRenderer, JsError> {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = if cfg!(feature = "webgl") {
-            wgpu::Backends::GL
-        } else {
-            wgpu::Backends::BROWSER_WEBGPU
-        };
+        desc.backends = if cfg!(feature = "webgl") { wgpu::Backends::GL } else { wgpu::Backends::BROWSER_WEBGPU };
         let instance = wgpu::Instance::new(desc);
         let (width, height) = (canvas.width(), canvas.height());
         let surface = instance
             .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
             .map_err(|e| JsError::new(&format!("could not use the canvas: {e}")))?;
-        let target = SurfaceRenderer::new(&instance, surface, width, height)
-            .await
-            .map_err(|e| JsError::new(&e.to_string()))?;
-        Ok(Self {
-            target,
-            list: DrawList::new(),
-        })
+        let target =
+            SurfaceRenderer::new(&instance, surface, width, height).await.map_err(|e| JsError::new(&e.to_string()))?;
+        Ok(Self { target, list: DrawList::new() })
     }
 
     /// "WebGPU" or "WebGL2/GL".
@@ -46,9 +38,7 @@ impl CanvasRenderer {
     /// Uploads the project's images; call once per project before rendering it.
     #[wasm_bindgen(js_name = setProject)]
     pub fn set_project(&mut self, project: &Project) {
-        self.target
-            .renderer_mut()
-            .set_images(&project.document().images);
+        self.target.renderer_mut().set_images(&project.document().images);
     }
 
     /// Resizes the drawing buffer (device pixels); a no-op when the size is unchanged.
@@ -74,12 +64,7 @@ impl CanvasRenderer {
         let (doc, instance) = character.parts();
         self.list.build(doc, instance);
         let (width, height) = self.target.size();
-        let camera = Camera {
-            center: [center_x, center_y],
-            pixels_per_unit,
-            width,
-            height,
-        };
+        let camera = Camera { center: [center_x, center_y], pixels_per_unit, width, height };
         self.target
             .render(&self.list, &camera, [clear_r, clear_g, clear_b, clear_a])
             .map_err(|e| JsError::new(&e.to_string()))?;

@@ -1,13 +1,14 @@
 //! The wasm facade: the only crate that uses wasm-bindgen. It exposes a [`Project`]
 //! (a loaded, immutable document), [`Character`] instances that play it, and (in the
 //! browser) a [`CanvasRenderer`]. Per-frame data stays in wasm memory and is read by
-//! pointer; only rarely-changing values cross as JS values.
+//! pointer; only rarely-changing values (names, events, errors) cross as JS values.
 
 #[cfg(target_arch = "wasm32")]
 mod canvas;
 
+use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source};
 use gelenk_model::Document;
-use gelenk_pose::{Instance, WORLD_STRIDE};
+use gelenk_pose::{find_source, pick_bone, pick_slot, pose_bounds, Instance, WORLD_STRIDE};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
@@ -17,12 +18,11 @@ pub use canvas::CanvasRenderer;
 /// Which graphics flavour this build was compiled for: "webgpu" or "webgl".
 #[wasm_bindgen(js_name = gpuFlavor)]
 pub fn gpu_flavor() -> String {
-    if cfg!(feature = "webgl") {
-        "webgl"
-    } else {
-        "webgpu"
-    }
-    .into()
+    if cfg!(feature = "webgl") { "webgl" } else { "webgpu" }.into()
+}
+
+fn names<T>(items: &[T], name: impl Fn(&T) -> &String) -> Vec<String> {
+    items.iter().map(|i| name(i).clone()).collect()
 }
 
 /// A loaded `.gelenk` document, shared by any number of characters.
@@ -46,12 +46,33 @@ impl Project {
 
     #[wasm_bindgen(js_name = boneNames)]
     pub fn bone_names(&self) -> Vec<String> {
-        self.doc.bones.iter().map(|b| b.name.clone()).collect()
+        names(&self.doc.bones, |b| &b.name)
+    }
+
+    #[wasm_bindgen(js_name = slotNames)]
+    pub fn slot_names(&self) -> Vec<String> {
+        names(&self.doc.slots, |s| &s.name)
+    }
+
+    #[wasm_bindgen(js_name = skinNames)]
+    pub fn skin_names(&self) -> Vec<String> {
+        names(&self.doc.skins, |s| &s.name)
     }
 
     #[wasm_bindgen(js_name = animationNames)]
     pub fn animation_names(&self) -> Vec<String> {
-        self.doc.animations.iter().map(|a| a.name.clone()).collect()
+        names(&self.doc.animations, |a| &a.name)
+    }
+
+    #[wasm_bindgen(js_name = blendSpaceNames)]
+    pub fn blend_space_names(&self) -> Vec<String> {
+        names(&self.doc.blend_spaces, |b| &b.name)
+    }
+
+    /// The parameters that blend spaces read (set them with `Character.setParameter`).
+    #[wasm_bindgen(js_name = parameterNames)]
+    pub fn parameter_names(&self) -> Vec<String> {
+        self.doc.parameters.clone()
     }
 
     /// Seconds, or undefined for an unknown animation.
@@ -68,56 +89,181 @@ impl Project {
     }
 }
 
-/// One playing character: its pose, playback time and world transforms.
+impl Project {
+    pub fn document(&self) -> &Document {
+        &self.doc
+    }
+}
+
+/// One playing character: its mixer (layers of animations), pose and world transforms.
 #[wasm_bindgen]
 pub struct Character {
     doc: Rc<Document>,
     instance: Instance,
 }
 
+fn unknown(what: &str, name: &str) -> JsError {
+    JsError::new(&format!("no {what} named '{name}'"))
+}
+
 #[wasm_bindgen]
 impl Character {
     #[wasm_bindgen(constructor)]
     pub fn new(project: &Project) -> Character {
-        Self {
-            instance: Instance::new(&project.doc),
-            doc: Rc::clone(&project.doc),
-        }
+        Self { instance: Instance::new(&project.doc), doc: Rc::clone(&project.doc) }
     }
 
-    /// Plays an animation from its start; undefined shows the setup pose.
+    fn source(&self, name: &str) -> Result<Source, JsError> {
+        find_source(&self.doc, name).ok_or_else(|| unknown("animation or blend space", name))
+    }
+
+    /// Plays an animation (or blend space) on layer 0 from its start; undefined shows the
+    /// setup pose.
     #[wasm_bindgen(js_name = setAnimation)]
     pub fn set_animation(&mut self, name: Option<String>, looping: bool) -> Result<(), JsError> {
-        if self
-            .instance
-            .set_animation(&self.doc, name.as_deref(), looping)
-        {
-            Ok(())
-        } else {
-            Err(JsError::new(&format!(
-                "no animation named '{}'",
-                name.unwrap_or_default()
-            )))
+        if let Some(n) = &name {
+            self.source(n)?;
         }
+        self.instance.set_animation(&self.doc, name.as_deref(), looping);
+        Ok(())
     }
 
+    /// Plays `name` (an animation or blend space) on `layer`, crossfading from what the
+    /// layer played over `mix` seconds.
+    #[wasm_bindgen(js_name = setLayer)]
+    pub fn set_layer(&mut self, layer: usize, name: &str, looping: bool, mix: f32, speed: f32) -> Result<(), JsError> {
+        let source = self.source(name)?;
+        let options = PlayOptions { looping, mix, speed, ..PlayOptions::default() };
+        self.instance.mixer_mut().set(layer, source, options);
+        Ok(())
+    }
+
+    /// Queues `name` on `layer` after `delay` seconds of the current entry, or (undefined)
+    /// when its current play-through ends.
+    #[wasm_bindgen(js_name = addLayer)]
+    pub fn add_layer(
+        &mut self,
+        layer: usize,
+        name: &str,
+        looping: bool,
+        mix: f32,
+        delay: Option<f32>,
+    ) -> Result<(), JsError> {
+        let source = self.source(name)?;
+        let options = PlayOptions { looping, mix, ..PlayOptions::default() };
+        self.instance.mixer_mut().add(&self.doc, layer, source, options, delay);
+        Ok(())
+    }
+
+    #[wasm_bindgen(js_name = clearLayer)]
+    pub fn clear_layer(&mut self, layer: usize) {
+        self.instance.mixer_mut().clear(layer);
+    }
+
+    #[wasm_bindgen(js_name = setLayerWeight)]
+    pub fn set_layer_weight(&mut self, layer: usize, weight: f32) {
+        self.instance.mixer_mut().set_weight(layer, weight);
+    }
+
+    #[wasm_bindgen(js_name = setLayerAdditive)]
+    pub fn set_layer_additive(&mut self, layer: usize, additive: bool) {
+        self.instance.mixer_mut().set_additive(layer, additive);
+    }
+
+    /// Restricts `layer` to the named bones (and, with `recursive`, their descendants);
+    /// an empty list removes the mask.
+    #[wasm_bindgen(js_name = setLayerMask)]
+    pub fn set_layer_mask(&mut self, layer: usize, bones: Vec<String>, recursive: bool) -> Result<(), JsError> {
+        let roots = bones
+            .iter()
+            .map(|b| self.doc.bone_index(b).ok_or_else(|| unknown("bone", b)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mask = (!roots.is_empty()).then(|| bone_mask(&self.doc, &roots, recursive));
+        self.instance.mixer_mut().set_mask(layer, mask);
+        Ok(())
+    }
+
+    /// Sets a blend-space parameter (see `Project.parameterNames`).
+    #[wasm_bindgen(js_name = setParameter)]
+    pub fn set_parameter(&mut self, name: &str, value: f32) -> Result<(), JsError> {
+        let index = self.doc.parameter_index(name).ok_or_else(|| unknown("parameter", name))?;
+        self.instance.mixer_mut().set_parameter(index, value);
+        Ok(())
+    }
+
+    /// Switches the skin; undefined returns to the default skin.
+    #[wasm_bindgen(js_name = setSkin)]
+    pub fn set_skin(&mut self, name: Option<String>) -> Result<(), JsError> {
+        let skin = match &name {
+            Some(n) => Some(self.doc.skin_index(n).ok_or_else(|| unknown("skin", n))?),
+            None => None,
+        };
+        self.instance.set_skin(skin);
+        Ok(())
+    }
+
+    /// Layer 0's time (seconds, or cycles for a blend space).
     #[wasm_bindgen(getter)]
     pub fn time(&self) -> f32 {
         self.instance.time()
     }
 
+    /// Jumps layer 0 to `seconds` without firing events.
     #[wasm_bindgen(js_name = setTime)]
     pub fn set_time(&mut self, seconds: f32) {
         self.instance.set_time(seconds);
     }
 
+    /// Moves every layer forward by `seconds`, collecting the events it crosses.
     pub fn advance(&mut self, seconds: f32) {
-        self.instance.advance(seconds);
+        self.instance.advance(&self.doc, seconds);
     }
 
     /// Evaluates the pose at the current time.
     pub fn update(&mut self) {
         self.instance.update(&self.doc);
+    }
+
+    /// How many events wait in `takeEvents` (check it first to avoid building arrays).
+    #[wasm_bindgen(js_name = eventCount)]
+    pub fn event_count(&self) -> usize {
+        self.instance.mixer().events().len()
+    }
+
+    /// The events crossed since the last call, as `{type: "event" | "complete", layer,
+    /// animation, name, int, float, string}` objects.
+    #[wasm_bindgen(js_name = takeEvents)]
+    pub fn take_events(&mut self) -> Result<js_sys::Array, JsValue> {
+        let out = js_sys::Array::new();
+        for event in self.instance.mixer().events() {
+            let object = js_sys::Object::new();
+            let set = |key: &str, value: JsValue| js_sys::Reflect::set(&object, &key.into(), &value).map(|_| ());
+            match *event {
+                MixerEvent::Event { layer, animation, key } => {
+                    let anim = &self.doc.animations[animation];
+                    let k = &anim.events[key];
+                    set("type", "event".into())?;
+                    set("layer", layer.into())?;
+                    set("animation", anim.name.as_str().into())?;
+                    set("name", self.doc.events[k.event].name.as_str().into())?;
+                    set("int", k.int.into())?;
+                    set("float", k.float.into())?;
+                    set("string", k.string.as_str().into())?;
+                }
+                MixerEvent::Complete { layer, source } => {
+                    set("type", "complete".into())?;
+                    set("layer", layer.into())?;
+                    let name = match source {
+                        Source::Animation(i) => &self.doc.animations[i].name,
+                        Source::BlendSpace(i) => &self.doc.blend_spaces[i].name,
+                    };
+                    set("animation", name.as_str().into())?;
+                }
+            }
+            out.push(&object);
+        }
+        self.instance.mixer_mut().clear_events();
+        Ok(out)
     }
 
     #[wasm_bindgen(js_name = boneCount)]
@@ -142,16 +288,34 @@ impl Character {
     pub fn world_stride() -> usize {
         WORLD_STRIDE
     }
+
+    /// `[x, y]` of a bone's origin in world units, or undefined for an unknown bone.
+    #[wasm_bindgen(js_name = boneWorldPosition)]
+    pub fn bone_world_position(&self, name: &str) -> Option<Vec<f32>> {
+        let bone = self.doc.bone_index(name)?;
+        self.instance.bone_world_position(bone).map(|p| p.to_vec())
+    }
+
+    /// The bone nearest the world point within `tolerance` units, if any.
+    #[wasm_bindgen(js_name = pickBone)]
+    pub fn pick_bone(&self, x: f32, y: f32, tolerance: f32) -> Option<String> {
+        pick_bone(&self.doc, &self.instance, [x, y], tolerance).map(|i| self.doc.bones[i].name.clone())
+    }
+
+    /// The topmost slot whose attachment covers the world point, if any.
+    #[wasm_bindgen(js_name = pickSlot)]
+    pub fn pick_slot(&self, x: f32, y: f32) -> Option<String> {
+        pick_slot(&self.doc, &self.instance, [x, y]).map(|i| self.doc.slots[i].name.clone())
+    }
+
+    /// `[minX, minY, maxX, maxY]` of the current pose, or undefined when nothing shows.
+    pub fn bounds(&self) -> Option<Vec<f32>> {
+        pose_bounds(&self.doc, &self.instance).map(|b| b.to_vec())
+    }
 }
 
 impl Character {
     pub fn parts(&self) -> (&Document, &Instance) {
         (&self.doc, &self.instance)
-    }
-}
-
-impl Project {
-    pub fn document(&self) -> &Document {
-        &self.doc
     }
 }

@@ -14,15 +14,11 @@ pub use surface::SurfaceRenderer;
 
 /// Opens the device. Everything we draw fits WebGL2's limits, so ask for no more: the
 /// same device works on every backend.
-async fn open_device(
-    adapter: &wgpu::Adapter,
-    label: &str,
-) -> Result<(wgpu::Device, wgpu::Queue), crate::RenderError> {
+async fn open_device(adapter: &wgpu::Adapter, label: &str) -> Result<(wgpu::Device, wgpu::Queue), crate::RenderError> {
     adapter
         .request_device(&wgpu::DeviceDescriptor {
             label: Some(label),
-            required_limits: wgpu::Limits::downlevel_webgl2_defaults()
-                .using_resolution(adapter.limits()),
+            required_limits: wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
             ..Default::default()
         })
         .await

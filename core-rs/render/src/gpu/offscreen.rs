@@ -21,22 +21,15 @@ impl Offscreen {
 
     async fn open(width: u32, height: u32) -> Result<Self, RenderError> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
-        let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions::default())
-            .await
-            .map_err(|e| {
-                RenderError::NoAdapter(format!(
-                    "{e}; on Linux without a GPU install software Vulkan: apt-get install mesa-vulkan-drivers libvulkan1"
-                ))
-            })?;
+        let adapter = instance.request_adapter(&wgpu::RequestAdapterOptions::default()).await.map_err(|e| {
+            RenderError::NoAdapter(format!(
+                "{e}; on Linux without a GPU install software Vulkan: apt-get install mesa-vulkan-drivers libvulkan1"
+            ))
+        })?;
         let (device, queue) = super::open_device(&adapter, "gelenk offscreen").await?;
         let target = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen target"),
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -59,25 +52,14 @@ impl Offscreen {
 
     /// "llvmpipe (Vulkan)" and the like.
     pub fn adapter_description(&self) -> String {
-        format!(
-            "{} ({})",
-            self.adapter_name,
-            super::backend_name(self.backend)
-        )
+        format!("{} ({})", self.adapter_name, super::backend_name(self.backend))
     }
 
     /// Renders and reads the frame back: premultiplied RGBA8, rows top to bottom.
-    pub fn render(
-        &mut self,
-        list: &DrawList,
-        camera: &Camera,
-        clear: [f64; 4],
-    ) -> Result<Vec<u8>, RenderError> {
+    pub fn render(&mut self, list: &DrawList, camera: &Camera, clear: [f64; 4]) -> Result<Vec<u8>, RenderError> {
         let (width, height) = (self.target.width(), self.target.height());
         let device = self.renderer.device().clone();
-        let view = self
-            .target
-            .create_view(&wgpu::TextureViewDescriptor::default());
+        let view = self.target.create_view(&wgpu::TextureViewDescriptor::default());
         let row = width * 4;
         let padded_row = row.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
@@ -87,8 +69,7 @@ impl Offscreen {
             mapped_at_creation: false,
         });
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        self.renderer
-            .encode(&mut encoder, &view, list, camera, clear)?;
+        self.renderer.encode(&mut encoder, &view, list, camera, clear)?;
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
                 texture: &self.target,
@@ -111,16 +92,12 @@ impl Offscreen {
         readback.map_async(wgpu::MapMode::Read, .., move |result| {
             let _ = sender.send(result);
         });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
         receiver
             .recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mapped = readback
-            .get_mapped_range(..)
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let mapped = readback.get_mapped_range(..).map_err(|e| RenderError::Readback(e.to_string()))?;
         let mut pixels = Vec::with_capacity((row * height) as usize);
         for line in mapped.chunks_exact(padded_row as usize) {
             pixels.extend_from_slice(&line[..row as usize]);

@@ -1,4 +1,4 @@
-use crate::{Camera, DrawList, RenderError, Vertex};
+use crate::{BlendMode, Camera, DrawList, RenderError, Vertex};
 use gelenk_model::ImageAsset;
 use wgpu::util::DeviceExt;
 
@@ -6,7 +6,8 @@ use wgpu::util::DeviceExt;
 pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
-    pipeline: wgpu::RenderPipeline,
+    /// One pipeline per blend mode, indexed by [`blend_index`].
+    pipelines: [wgpu::RenderPipeline; 4],
     texture_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     view_buffer: wgpu::Buffer,
@@ -67,31 +68,34 @@ impl Renderer {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4],
         };
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("gelenk normal blend"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(vertex_layout)],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let pipeline = |blend: BlendMode| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("gelenk"),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(vertex_layout.clone())],
+                },
+                primitive: wgpu::PrimitiveState::default(),
+                depth_stencil: None,
+                multisample: wgpu::MultisampleState::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some("fs_main"),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: Some(blend_state(blend)),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let pipelines = [BlendMode::Normal, BlendMode::Additive, BlendMode::Multiply, BlendMode::Screen].map(pipeline);
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("image"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -106,17 +110,14 @@ impl Renderer {
         let view_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("view"),
             layout: &view_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: view_buffer.as_entire_binding(),
-            }],
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: view_buffer.as_entire_binding() }],
         });
         Self {
             vertices: GrowingBuffer::new("vertices", wgpu::BufferUsages::VERTEX),
             indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
             device,
             queue,
-            pipeline,
+            pipelines,
             texture_layout,
             sampler,
             view_buffer,
@@ -142,11 +143,7 @@ impl Renderer {
                     &self.queue,
                     &wgpu::TextureDescriptor {
                         label: Some(&image.name),
-                        size: wgpu::Extent3d {
-                            width: image.width,
-                            height: image.height,
-                            depth_or_array_layers: 1,
-                        },
+                        size: wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
                         mip_level_count: 1,
                         sample_count: 1,
                         dimension: wgpu::TextureDimension::D2,
@@ -162,14 +159,8 @@ impl Renderer {
                     label: Some(&image.name),
                     layout: &self.texture_layout,
                     entries: &[
-                        wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: wgpu::BindingResource::TextureView(&view),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 1,
-                            resource: wgpu::BindingResource::Sampler(&self.sampler),
-                        },
+                        wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::TextureView(&view) },
+                        wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::Sampler(&self.sampler) },
                     ],
                 })
             })
@@ -188,21 +179,9 @@ impl Renderer {
         if let Some(b) = list.batches.iter().find(|b| b.image >= self.images.len()) {
             return Err(RenderError::MissingImage(b.image));
         }
-        self.queue.write_buffer(
-            &self.view_buffer,
-            0,
-            bytemuck::cast_slice(&camera.clip_transform()),
-        );
-        self.vertices.write(
-            &self.device,
-            &self.queue,
-            bytemuck::cast_slice(&list.vertices),
-        );
-        self.indices.write(
-            &self.device,
-            &self.queue,
-            bytemuck::cast_slice(&list.indices),
-        );
+        self.queue.write_buffer(&self.view_buffer, 0, bytemuck::cast_slice(&camera.clip_transform()));
+        self.vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
+        self.indices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("gelenk frame"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -210,12 +189,7 @@ impl Renderer {
                 depth_slice: None,
                 resolve_target: None,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: clear[0],
-                        g: clear[1],
-                        b: clear[2],
-                        a: clear[3],
-                    }),
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r: clear[0], g: clear[1], b: clear[2], a: clear[3] }),
                     store: wgpu::StoreOp::Store,
                 },
             })],
@@ -230,17 +204,40 @@ impl Renderer {
         let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) else {
             return Ok(());
         };
-        pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.view_group, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
         pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
         for batch in &list.batches {
+            pass.set_pipeline(&self.pipelines[blend_index(batch.blend)]);
             pass.set_bind_group(1, &self.images[batch.image], &[]);
             let start = batch.first_index;
             pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
         }
         Ok(())
     }
+}
+
+fn blend_index(blend: BlendMode) -> usize {
+    match blend {
+        BlendMode::Normal => 0,
+        BlendMode::Additive => 1,
+        BlendMode::Multiply => 2,
+        BlendMode::Screen => 3,
+    }
+}
+
+/// Blending of premultiplied colour for each mode (what Spine-class tools do).
+fn blend_state(blend: BlendMode) -> wgpu::BlendState {
+    use wgpu::{BlendComponent, BlendFactor as F, BlendOperation::Add};
+    let component = |src_factor, dst_factor| BlendComponent { src_factor, dst_factor, operation: Add };
+    let alpha = component(F::One, F::OneMinusSrcAlpha);
+    let color = match blend {
+        BlendMode::Normal => component(F::One, F::OneMinusSrcAlpha),
+        BlendMode::Additive => component(F::One, F::One),
+        BlendMode::Multiply => component(F::Dst, F::OneMinusSrcAlpha),
+        BlendMode::Screen => component(F::One, F::OneMinusSrc),
+    };
+    wgpu::BlendState { color, alpha }
 }
 
 /// A GPU buffer rewritten every frame, reallocated only when the data outgrows it.
@@ -252,11 +249,7 @@ struct GrowingBuffer {
 
 impl GrowingBuffer {
     fn new(label: &'static str, usage: wgpu::BufferUsages) -> Self {
-        Self {
-            label,
-            usage,
-            buffer: None,
-        }
+        Self { label, usage, buffer: None }
     }
 
     fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, data: &[u8]) {

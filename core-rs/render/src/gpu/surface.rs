@@ -18,10 +18,7 @@ impl SurfaceRenderer {
         height: u32,
     ) -> Result<Self, RenderError> {
         let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions {
-                compatible_surface: Some(&surface),
-                ..Default::default()
-            })
+            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
             .await
             .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
         let (device, queue) = super::open_device(&adapter, "gelenk").await?;
@@ -34,20 +31,12 @@ impl SurfaceRenderer {
             config.format = *format;
         }
         // Premultiplied output composites correctly over the page behind the canvas.
-        if caps
-            .alpha_modes
-            .contains(&wgpu::CompositeAlphaMode::PreMultiplied)
-        {
+        if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::PreMultiplied) {
             config.alpha_mode = wgpu::CompositeAlphaMode::PreMultiplied;
         }
         surface.configure(&device, &config);
         let renderer = Renderer::new(device, queue, config.format);
-        Ok(Self {
-            surface,
-            config,
-            renderer,
-            backend: adapter.get_info().backend,
-        })
+        Ok(Self { surface, config, renderer, backend: adapter.get_info().backend })
     }
 
     pub fn backend(&self) -> wgpu::Backend {
@@ -74,35 +63,21 @@ impl SurfaceRenderer {
 
     /// Draws one frame and presents it. A frame the surface cannot give (occluded,
     /// timed out) is skipped; an outdated surface is reconfigured for the next frame.
-    pub fn render(
-        &mut self,
-        list: &DrawList,
-        camera: &Camera,
-        clear: [f64; 4],
-    ) -> Result<(), RenderError> {
+    pub fn render(&mut self, list: &DrawList, camera: &Camera, clear: [f64; 4]) -> Result<(), RenderError> {
         let frame = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(frame)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+            wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
                 self.surface.configure(self.renderer.device(), &self.config);
                 return Ok(());
             }
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
-                return Ok(())
-            }
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(()),
             wgpu::CurrentSurfaceTexture::Validation => {
                 return Err(RenderError::Surface("the surface failed validation".into()))
             }
         };
-        let view = frame
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor::default());
-        let mut encoder = self
-            .renderer
-            .device()
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        self.renderer
-            .encode(&mut encoder, &view, list, camera, clear)?;
+        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = self.renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        self.renderer.encode(&mut encoder, &view, list, camera, clear)?;
         self.renderer.queue().submit([encoder.finish()]);
         self.renderer.queue().present(frame);
         Ok(())

@@ -1,0 +1,168 @@
+//! The local (parent-relative) pose of one instance: what timelines and the mixer write.
+
+use crate::sample::{lerp, lerp_angle, sample, sample_rotation, Interpolate};
+use gelenk_model::{Animation, Document, Transform};
+
+/// A slot's animated state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SlotPose {
+    /// Straight RGBA tint.
+    pub color: [f32; 4],
+    /// Straight RGB dark tint (used only when the slot has one).
+    pub dark: [f32; 3],
+    /// Index into the document's attachment names; `None` shows nothing.
+    pub attachment: Option<usize>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalPose {
+    pub bones: Vec<Transform>,
+    pub slots: Vec<SlotPose>,
+    /// Slot indices, back to front.
+    pub draw_order: Vec<usize>,
+}
+
+impl LocalPose {
+    pub fn setup(doc: &Document) -> Self {
+        let mut pose = Self {
+            bones: Vec::with_capacity(doc.bones.len()),
+            slots: Vec::with_capacity(doc.slots.len()),
+            draw_order: Vec::with_capacity(doc.slots.len()),
+        };
+        pose.reset(doc);
+        pose
+    }
+
+    /// Returns to the setup pose without allocating (once sized for `doc`).
+    pub fn reset(&mut self, doc: &Document) {
+        self.bones.clear();
+        self.bones.extend(doc.bones.iter().map(|b| b.setup));
+        self.slots.clear();
+        self.slots.extend(doc.slots.iter().map(|s| SlotPose {
+            color: s.color,
+            dark: s.dark.unwrap_or([0.0; 3]),
+            attachment: s.attachment,
+        }));
+        self.draw_order.clear();
+        self.draw_order.extend(0..doc.slots.len());
+    }
+
+    /// Copies `other` into `self` without allocating (both sized for one document).
+    pub fn copy_from(&mut self, other: &LocalPose) {
+        self.bones.clone_from(&other.bones);
+        self.slots.clone_from(&other.slots);
+        self.draw_order.clone_from(&other.draw_order);
+    }
+
+    /// Moves towards `other` by `x` (0: unchanged, 1: `other`) for the bones and slots in
+    /// `mask`; attachments and draw order switch at the halfway point.
+    pub fn mix_towards(&mut self, other: &LocalPose, x: f32, mask: Mask<'_>, slot_bones: impl Fn(usize) -> usize) {
+        for (i, (a, b)) in self.bones.iter_mut().zip(&other.bones).enumerate() {
+            if mask.has(i) {
+                *a = lerp_transform(a, b, x);
+            }
+        }
+        for (i, (a, b)) in self.slots.iter_mut().zip(&other.slots).enumerate() {
+            if mask.has(slot_bones(i)) {
+                a.color = Interpolate::interpolate(a.color, b.color, x);
+                a.dark = Interpolate::interpolate(a.dark, b.dark, x);
+                if x >= 0.5 {
+                    a.attachment = b.attachment;
+                }
+            }
+        }
+        if x >= 0.5 && mask.is_all() {
+            self.draw_order.clone_from(&other.draw_order);
+        }
+    }
+}
+
+/// Which bones a layer affects: all, or those marked `true` (by bone index).
+#[derive(Debug, Clone, Copy)]
+pub struct Mask<'a>(pub Option<&'a [bool]>);
+
+impl Mask<'_> {
+    pub const ALL: Mask<'static> = Mask(None);
+
+    pub fn has(&self, bone: usize) -> bool {
+        self.0.is_none_or(|m| m.get(bone).copied().unwrap_or(false))
+    }
+
+    pub fn is_all(&self) -> bool {
+        self.0.is_none()
+    }
+}
+
+pub fn lerp_transform(a: &Transform, b: &Transform, x: f32) -> Transform {
+    Transform {
+        x: lerp(a.x, b.x, x),
+        y: lerp(a.y, b.y, x),
+        rotation: lerp_angle(a.rotation, b.rotation, x),
+        scale_x: lerp(a.scale_x, b.scale_x, x),
+        scale_y: lerp(a.scale_y, b.scale_y, x),
+        shear_x: lerp_angle(a.shear_x, b.shear_x, x),
+        shear_y: lerp_angle(a.shear_y, b.shear_y, x),
+    }
+}
+
+/// Poses `pose` with `animation` at `time` (seconds on the animation's own time line) for
+/// the bones in `mask`: bone keys are offsets from the setup pose (rotation, translation
+/// and shear add, scale multiplies); slot keys and draw order set absolute values.
+pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &mut LocalPose, mask: Mask<'_>) {
+    for timeline in &animation.bones {
+        let i = timeline.bone;
+        if !mask.has(i) {
+            continue;
+        }
+        let (Some(setup), Some(bone)) = (doc.bones.get(i), pose.bones.get_mut(i)) else {
+            continue;
+        };
+        let setup = &setup.setup;
+        if let Some(r) = sample_rotation(&timeline.rotate, time) {
+            bone.rotation = setup.rotation + r;
+        }
+        if let Some([x, y]) = sample(&timeline.translate, time) {
+            bone.x = setup.x + x;
+            bone.y = setup.y + y;
+        }
+        if let Some([x, y]) = sample(&timeline.scale, time) {
+            bone.scale_x = setup.scale_x * x;
+            bone.scale_y = setup.scale_y * y;
+        }
+        if let Some([x, y]) = sample(&timeline.shear, time) {
+            bone.shear_x = setup.shear_x + x;
+            bone.shear_y = setup.shear_y + y;
+        }
+    }
+    for timeline in &animation.slots {
+        let Some(slot) = doc.slots.get(timeline.slot) else {
+            continue;
+        };
+        if !mask.has(slot.bone) {
+            continue;
+        }
+        let state = &mut pose.slots[timeline.slot];
+        if let Some(color) = sample(&timeline.color, time) {
+            state.color = color;
+        }
+        if let Some(dark) = sample(&timeline.dark, time) {
+            state.dark = dark;
+        }
+        let keys = &timeline.attachment;
+        if let Some(k) = crate::sample::key_at(keys.len(), |i| keys[i].time, time) {
+            state.attachment = keys[k].name;
+        }
+    }
+    let keys = &animation.draw_order;
+    if mask.is_all() {
+        if let Some(k) = crate::sample::key_at(keys.len(), |i| keys[i].time, time) {
+            match &keys[k].order {
+                Some(order) => pose.draw_order.clone_from(order),
+                None => {
+                    pose.draw_order.clear();
+                    pose.draw_order.extend(0..doc.slots.len());
+                }
+            }
+        }
+    }
+}

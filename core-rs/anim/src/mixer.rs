@@ -1,0 +1,467 @@
+//! The mixer: layers of animations evaluated in order over the setup pose. A layer
+//! plays an animation or a blend space with speed, loop and range; it may be masked to
+//! some bones (then it replaces the layers below only there), additive (adds its
+//! difference from the setup pose), weighted, and crossfade to a new animation.
+
+use crate::blend::{band_weight, blend_weights};
+use crate::local_pose::{apply_animation, LocalPose, Mask};
+use gelenk_model::{BlendSpace, Document, Transform};
+use std::collections::VecDeque;
+
+/// What a layer plays.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    Animation(usize),
+    BlendSpace(usize),
+}
+
+/// How a layer plays its source.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlayOptions {
+    pub looping: bool,
+    /// Time scale; negative plays backwards.
+    pub speed: f32,
+    /// Play range within the animation, in seconds (`end: None` = the animation's end).
+    pub start: f32,
+    pub end: Option<f32>,
+    /// Crossfade duration from the layer's previous animation, in seconds.
+    pub mix: f32,
+}
+
+impl Default for PlayOptions {
+    fn default() -> Self {
+        Self { looping: true, speed: 1.0, start: 0.0, end: None, mix: 0.0 }
+    }
+}
+
+/// Something that happened during [`Mixer::advance`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MixerEvent {
+    /// Playback crossed an event key: `key` indexes the animation's `events`.
+    Event { layer: usize, animation: usize, key: usize },
+    /// A play-through ended (every loop, or the end of a one-shot).
+    Complete { layer: usize, source: Source },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct Entry {
+    source: Source,
+    options: PlayOptions,
+    /// Seconds played (animation), or cycles played (blend space: normalised time).
+    time: f32,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct Queued {
+    entry: Entry,
+    /// Starts when the current entry's time reaches this.
+    at: f32,
+}
+
+#[derive(Debug, Clone, PartialEq, Default)]
+struct Layer {
+    weight: f32,
+    additive: bool,
+    mask: Option<Vec<bool>>,
+    current: Option<Entry>,
+    from: Option<Entry>,
+    mix_elapsed: f32,
+    mix_duration: f32,
+    queue: VecDeque<Queued>,
+}
+
+/// Buffers reused every frame so that evaluation never allocates.
+#[derive(Debug, Clone)]
+struct Scratch {
+    result: LocalPose,
+    from: LocalPose,
+    point: LocalPose,
+    base: LocalPose,
+    weights: Vec<f32>,
+}
+
+/// Upper bound on event occurrences reported for one frame, so a huge time step on a
+/// tiny loop cannot flood the caller.
+const MAX_OCCURRENCES: usize = 1000;
+
+#[derive(Debug, Clone)]
+pub struct Mixer {
+    layers: Vec<Layer>,
+    parameters: Vec<f32>,
+    events: Vec<MixerEvent>,
+    scratch: Scratch,
+}
+
+impl Mixer {
+    pub fn new(doc: &Document) -> Self {
+        let max_points = doc.blend_spaces.iter().map(|b| b.points.len()).max().unwrap_or(0);
+        let pose = LocalPose::setup(doc);
+        Self {
+            layers: Vec::new(),
+            parameters: vec![0.0; doc.parameters.len()],
+            events: Vec::with_capacity(16),
+            scratch: Scratch {
+                result: pose.clone(),
+                from: pose.clone(),
+                point: pose.clone(),
+                base: pose,
+                weights: vec![0.0; max_points],
+            },
+        }
+    }
+
+    fn layer_mut(&mut self, layer: usize) -> &mut Layer {
+        if self.layers.len() <= layer {
+            self.layers.resize_with(layer + 1, || Layer { weight: 1.0, ..Layer::default() });
+        }
+        &mut self.layers[layer]
+    }
+
+    pub fn layer_count(&self) -> usize {
+        self.layers.len()
+    }
+
+    /// Plays `source` on `layer` now, crossfading from what it played over `options.mix`
+    /// seconds. Clears the layer's queue.
+    pub fn set(&mut self, layer: usize, source: Source, options: PlayOptions) {
+        let l = self.layer_mut(layer);
+        l.queue.clear();
+        let previous = l.current.take();
+        l.from = previous.filter(|_| options.mix > 0.0);
+        l.mix_elapsed = 0.0;
+        l.mix_duration = options.mix.max(0.0);
+        l.current = Some(Entry { source, options, time: 0.0 });
+    }
+
+    /// Queues `source` after what the layer plays: after `delay` seconds of the current
+    /// entry's time, or by default when its current play-through (loop) ends.
+    pub fn add(&mut self, doc: &Document, layer: usize, source: Source, options: PlayOptions, delay: Option<f32>) {
+        let l = self.layer_mut(layer);
+        let Some(last) = l.queue.back().map(|q| &q.entry).or(l.current.as_ref()) else {
+            self.set(layer, source, options);
+            return;
+        };
+        let length = play_length(doc, last);
+        let at = match delay {
+            Some(d) => d,
+            None if last.options.looping && length > 0.0 => ((last.time / length).floor() + 1.0) * length,
+            None => length,
+        };
+        l.queue.push_back(Queued { entry: Entry { source, options, time: 0.0 }, at });
+    }
+
+    /// Stops the layer (it then leaves the pose of the layers below untouched).
+    pub fn clear(&mut self, layer: usize) {
+        if let Some(l) = self.layers.get_mut(layer) {
+            l.current = None;
+            l.from = None;
+            l.queue.clear();
+        }
+    }
+
+    pub fn set_weight(&mut self, layer: usize, weight: f32) {
+        self.layer_mut(layer).weight = if weight.is_finite() { weight.max(0.0) } else { 0.0 };
+    }
+
+    pub fn set_additive(&mut self, layer: usize, additive: bool) {
+        self.layer_mut(layer).additive = additive;
+    }
+
+    /// Restricts a layer to the bones marked `true` (see [`bone_mask`]); `None` for all.
+    pub fn set_mask(&mut self, layer: usize, mask: Option<Vec<bool>>) {
+        self.layer_mut(layer).mask = mask;
+    }
+
+    pub fn set_parameter(&mut self, parameter: usize, value: f32) {
+        if let Some(p) = self.parameters.get_mut(parameter) {
+            *p = if value.is_finite() { value } else { 0.0 };
+        }
+    }
+
+    pub fn parameter(&self, parameter: usize) -> f32 {
+        self.parameters.get(parameter).copied().unwrap_or(0.0)
+    }
+
+    /// The current entry's time on `layer` (seconds, or cycles for a blend space).
+    pub fn time(&self, layer: usize) -> Option<f32> {
+        Some(self.layers.get(layer)?.current.as_ref()?.time)
+    }
+
+    pub fn source(&self, layer: usize) -> Option<Source> {
+        Some(self.layers.get(layer)?.current.as_ref()?.source)
+    }
+
+    /// Jumps the current entry of `layer` to `time` without firing events.
+    pub fn seek(&mut self, layer: usize, time: f32) {
+        if let Some(entry) = self.layers.get_mut(layer).and_then(|l| l.current.as_mut()) {
+            entry.time = if time.is_finite() { time } else { 0.0 };
+        }
+    }
+
+    /// Events fired by the last calls to [`Mixer::advance`] since [`Mixer::clear_events`].
+    pub fn events(&self) -> &[MixerEvent] {
+        &self.events
+    }
+
+    pub fn clear_events(&mut self) {
+        self.events.clear();
+    }
+
+    /// Moves every layer forward by `dt` seconds: fires events and completions that
+    /// playback crosses, starts queued entries, and advances crossfades.
+    pub fn advance(&mut self, doc: &Document, dt: f32) {
+        let dt = if dt.is_finite() { dt } else { 0.0 };
+        for (index, layer) in self.layers.iter_mut().enumerate() {
+            if layer.from.is_some() {
+                layer.mix_elapsed += dt.abs();
+                if layer.mix_elapsed >= layer.mix_duration {
+                    layer.from = None;
+                }
+            }
+            if let Some(from) = layer.from.as_mut() {
+                step(doc, from, dt, &self.parameters);
+            }
+            let Some(current) = layer.current.as_mut() else {
+                continue;
+            };
+            let before = current.time;
+            step(doc, current, dt, &self.parameters);
+            report_crossings(doc, index, current, before, &mut self.events);
+            let due = layer.queue.front().is_some_and(|q| current.time >= q.at);
+            if due {
+                if let Some(next) = layer.queue.pop_front() {
+                    let overshoot = (current.time - next.at).max(0.0);
+                    let previous = layer.current.replace(Entry { time: overshoot, ..next.entry });
+                    layer.mix_elapsed = 0.0;
+                    layer.mix_duration = next.entry.options.mix.max(0.0);
+                    layer.from = previous.filter(|_| next.entry.options.mix > 0.0);
+                }
+            }
+        }
+    }
+
+    /// Writes the mixed pose into `pose`, starting from the setup pose.
+    pub fn apply(&mut self, doc: &Document, pose: &mut LocalPose) {
+        pose.reset(doc);
+        let slot_bone = |slot: usize| doc.slots.get(slot).map_or(0, |s| s.bone);
+        for layer in &self.layers {
+            let Some(current) = &layer.current else {
+                continue;
+            };
+            if layer.weight <= 0.0 {
+                continue;
+            }
+            let mask = Mask(layer.mask.as_deref());
+            let s = &mut self.scratch;
+            if layer.additive {
+                s.base.reset(doc);
+            } else {
+                s.base.copy_from(pose);
+            }
+            s.result.copy_from(&s.base);
+            let frame = Frame { doc, mask, parameters: &self.parameters, base: &s.base };
+            frame.evaluate(current, &mut s.result, &mut s.point, &mut s.weights);
+            if let Some(from) = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0) {
+                s.from.copy_from(&s.base);
+                frame.evaluate(from, &mut s.from, &mut s.point, &mut s.weights);
+                let m = (layer.mix_elapsed / layer.mix_duration).clamp(0.0, 1.0);
+                // At m = 0 the layer shows the old animation, at m = 1 the new one.
+                s.result.mix_towards(&s.from, 1.0 - m, mask, slot_bone);
+            }
+            if layer.additive {
+                add_difference(doc, pose, &s.result, layer.weight, mask);
+            } else {
+                pose.mix_towards(&s.result, layer.weight.min(1.0), mask, slot_bone);
+            }
+        }
+    }
+}
+
+/// The length of one play-through: the animation's range in seconds, or one cycle for a
+/// blend space (whose time is normalised).
+fn play_length(doc: &Document, entry: &Entry) -> f32 {
+    match entry.source {
+        Source::Animation(i) => range(doc, i, &entry.options).map_or(0.0, |(s, e)| e - s),
+        Source::BlendSpace(_) => 1.0,
+    }
+}
+
+/// The play range of animation `i` under `options`, clamped into the animation.
+fn range(doc: &Document, i: usize, options: &PlayOptions) -> Option<(f32, f32)> {
+    let duration = doc.animations.get(i)?.duration;
+    let start = options.start.clamp(0.0, duration);
+    let end = options.end.unwrap_or(duration).clamp(start, duration);
+    Some((start, end))
+}
+
+/// Where `time` (seconds played) falls on the animation's own time line.
+fn animation_time(start: f32, end: f32, time: f32, looping: bool) -> f32 {
+    let length = end - start;
+    if length <= 0.0 {
+        start
+    } else if looping {
+        start + time.rem_euclid(length)
+    } else {
+        start + time.clamp(0.0, length)
+    }
+}
+
+/// The point of a blend space that the instance's parameters select.
+fn space_position(space: &BlendSpace, parameters: &[f32]) -> [f32; 2] {
+    let value = |k: usize| space.parameters.get(k).and_then(|&p| parameters.get(p)).copied().unwrap_or(0.0);
+    [value(0), value(1)]
+}
+
+/// Advances an entry's time by `dt` seconds of real time.
+fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32]) {
+    let scaled = dt * entry.options.speed;
+    match entry.source {
+        Source::Animation(_) => entry.time += scaled,
+        Source::BlendSpace(space) => {
+            // Normalised time: a cycle lasts the weight-averaged duration of the points'
+            // animations, so all of them stay in phase.
+            let Some(space) = doc.blend_spaces.get(space) else {
+                return;
+            };
+            let at = space_position(space, parameters);
+            let position = |k: usize| space.points[k].at;
+            let (mut total, mut duration) = (0.0, 0.0);
+            for (i, point) in space.points.iter().enumerate() {
+                let w = band_weight(space.points.len(), position, i, at);
+                total += w;
+                duration += w * doc.animations.get(point.animation).map_or(0.0, |a| a.duration);
+            }
+            if total > 0.0 && duration > 0.0 {
+                entry.time += scaled * total / duration;
+            }
+        }
+    }
+}
+
+/// Reports event keys and completions crossed while `entry.time` moved from `before`.
+/// Crossings are half-open, [before, after) when playing forwards, so frames that tile
+/// the time line report each occurrence exactly once, across loops too.
+fn report_crossings(doc: &Document, layer: usize, entry: &Entry, before: f32, out: &mut Vec<MixerEvent>) {
+    let Source::Animation(animation) = entry.source else {
+        return;
+    };
+    let Some((start, end)) = range(doc, animation, &entry.options) else {
+        return;
+    };
+    let length = end - start;
+    let (lo, hi) = if entry.time >= before { (before, entry.time) } else { (entry.time, before) };
+    if hi <= lo {
+        return;
+    }
+    let anim = &doc.animations[animation];
+    for (key, event) in anim.events.iter().enumerate() {
+        if event.time < start || event.time > end {
+            continue;
+        }
+        let offset = event.time - start;
+        if entry.options.looping && length > 0.0 {
+            // Occurrences at offset + k·length inside [lo, hi).
+            let first = ((lo - offset) / length).ceil() as i64;
+            let mut k = first;
+            let mut count = 0;
+            while offset + k as f32 * length < hi && count < MAX_OCCURRENCES {
+                out.push(MixerEvent::Event { layer, animation, key });
+                k += 1;
+                count += 1;
+            }
+        } else if lo <= offset && offset < hi {
+            out.push(MixerEvent::Event { layer, animation, key });
+        }
+    }
+    if entry.options.looping && length > 0.0 {
+        let loops = ((hi / length).floor() - (lo / length).floor()).clamp(0.0, MAX_OCCURRENCES as f32) as usize;
+        for _ in 0..loops {
+            out.push(MixerEvent::Complete { layer, source: entry.source });
+        }
+    } else if lo < length && length <= hi {
+        out.push(MixerEvent::Complete { layer, source: entry.source });
+    }
+}
+
+/// What evaluating one layer's entries needs to read.
+struct Frame<'a> {
+    doc: &'a Document,
+    mask: Mask<'a>,
+    parameters: &'a [f32],
+    /// The pose the layer starts from (below it, or the setup pose when additive).
+    base: &'a LocalPose,
+}
+
+impl Frame<'_> {
+    /// Poses `target` (a copy of the base pose) with an entry's animation or blend space;
+    /// `point` and `weights` are scratch space.
+    fn evaluate(&self, entry: &Entry, target: &mut LocalPose, point: &mut LocalPose, weights: &mut [f32]) {
+        let doc = self.doc;
+        match entry.source {
+            Source::Animation(i) => {
+                let (Some(anim), Some((start, end))) = (doc.animations.get(i), range(doc, i, &entry.options)) else {
+                    return;
+                };
+                let t = animation_time(start, end, entry.time, entry.options.looping);
+                apply_animation(doc, anim, t, target, self.mask);
+            }
+            Source::BlendSpace(space) => {
+                let Some(space) = doc.blend_spaces.get(space) else {
+                    return;
+                };
+                let weights = &mut weights[..space.points.len()];
+                blend_weights(|k| space.points[k].at, space_position(space, self.parameters), weights);
+                let cycle = if entry.options.looping { entry.time.rem_euclid(1.0) } else { entry.time.clamp(0.0, 1.0) };
+                // A running weighted average: after each point, `target` is the blend of
+                // the points so far.
+                let slot_bone = |slot: usize| doc.slots.get(slot).map_or(0, |s| s.bone);
+                let mut total = 0.0;
+                for (bp, &w) in space.points.iter().zip(weights.iter()) {
+                    let Some(anim) = doc.animations.get(bp.animation).filter(|_| w > 0.0) else {
+                        continue;
+                    };
+                    point.copy_from(self.base);
+                    apply_animation(doc, anim, cycle * anim.duration, point, self.mask);
+                    total += w;
+                    target.mix_towards(point, w / total, self.mask, slot_bone);
+                }
+            }
+        }
+    }
+}
+
+/// Adds `weight × (result − setup)` to `pose` for the masked bones: an additive layer.
+fn add_difference(doc: &Document, pose: &mut LocalPose, result: &LocalPose, weight: f32, mask: Mask<'_>) {
+    for (i, ((p, r), bone)) in pose.bones.iter_mut().zip(&result.bones).zip(&doc.bones).enumerate() {
+        if !mask.has(i) {
+            continue;
+        }
+        let s: &Transform = &bone.setup;
+        p.x += weight * (r.x - s.x);
+        p.y += weight * (r.y - s.y);
+        p.rotation += weight * (r.rotation - s.rotation);
+        p.scale_x += weight * (r.scale_x - s.scale_x);
+        p.scale_y += weight * (r.scale_y - s.scale_y);
+        p.shear_x += weight * (r.shear_x - s.shear_x);
+        p.shear_y += weight * (r.shear_y - s.shear_y);
+    }
+}
+
+/// A per-bone mask from root bones: the roots, and with `recursive` all their descendants.
+pub fn bone_mask(doc: &Document, roots: &[usize], recursive: bool) -> Vec<bool> {
+    let mut mask = vec![false; doc.bones.len()];
+    for &r in roots {
+        if let Some(m) = mask.get_mut(r) {
+            *m = true;
+        }
+    }
+    if recursive {
+        // Parents come first in the update order, so one pass reaches every descendant.
+        for &i in &doc.update_order {
+            if let Some(p) = doc.bones[i].parent {
+                mask[i] |= mask[p];
+            }
+        }
+    }
+    mask
+}

@@ -1,0 +1,127 @@
+//! Sampling keyed timelines at a time: the keys around it, eased by the first key's
+//! curve, interpolated linearly (rotation along the shorter arc).
+
+use gelenk_model::Key;
+
+/// Linear interpolation, `a` at `x = 0` and `b` at `x = 1` (the design thesis's eq. 2.1
+/// has the operands swapped; this is the corrected form).
+pub fn lerp(a: f32, b: f32, x: f32) -> f32 {
+    a + (b - a) * x
+}
+
+/// Wraps an angle difference in degrees into [-180, 180).
+pub fn wrap_degrees(delta: f32) -> f32 {
+    (delta + 180.0).rem_euclid(360.0) - 180.0
+}
+
+/// Rotation from `a` towards `b` along the shorter arc.
+pub fn lerp_angle(a: f32, b: f32, x: f32) -> f32 {
+    a + wrap_degrees(b - a) * x
+}
+
+/// Values that keys hold and that interpolate component by component.
+pub trait Interpolate: Copy {
+    fn interpolate(a: Self, b: Self, x: f32) -> Self;
+}
+
+impl Interpolate for f32 {
+    fn interpolate(a: Self, b: Self, x: f32) -> Self {
+        lerp(a, b, x)
+    }
+}
+
+impl<const N: usize> Interpolate for [f32; N] {
+    fn interpolate(a: Self, b: Self, x: f32) -> Self {
+        let mut out = a;
+        for (o, (a, b)) in out.iter_mut().zip(a.iter().zip(b)) {
+            *o = lerp(*a, b, x);
+        }
+        out
+    }
+}
+
+/// The index of the last key at or before `time`, if any.
+pub fn key_at(len: usize, time_of: impl Fn(usize) -> f32, time: f32) -> Option<usize> {
+    // Binary search for the first key strictly after `time`.
+    let (mut lo, mut hi) = (0, len);
+    while lo < hi {
+        let mid = (lo + hi) / 2;
+        if time_of(mid) > time {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    lo.checked_sub(1)
+}
+
+/// The keys around `time` and the eased fraction between them. Before the first key the
+/// first key holds, after the last the last key holds.
+fn segment<V>(keys: &[Key<V>], time: f32) -> Option<(&Key<V>, &Key<V>, f32)> {
+    let first = keys.first()?;
+    let Some(i) = key_at(keys.len(), |i| keys[i].time, time) else {
+        return Some((first, first, 0.0));
+    };
+    let a = &keys[i];
+    match keys.get(i + 1) {
+        None => Some((a, a, 0.0)),
+        Some(b) => {
+            let x = (time - a.time) / (b.time - a.time);
+            Some((a, b, a.curve.ease(x)))
+        }
+    }
+}
+
+/// A timeline's value at `time`, or `None` when it has no keys.
+pub fn sample<V: Interpolate>(keys: &[Key<V>], time: f32) -> Option<V> {
+    segment(keys, time).map(|(a, b, x)| V::interpolate(a.value, b.value, x))
+}
+
+/// A rotation timeline at `time`, turning the short way between neighbouring keys.
+pub fn sample_rotation(keys: &[Key<f32>], time: f32) -> Option<f32> {
+    segment(keys, time).map(|(a, b, x)| lerp_angle(a.value, b.value, x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gelenk_model::Curve;
+
+    fn keys(pairs: &[(f32, f32)]) -> Vec<Key<f32>> {
+        pairs.iter().map(|&(time, value)| Key { time, value, curve: Curve::Linear }).collect()
+    }
+
+    #[test]
+    fn lerp_starts_at_a_and_ends_at_b() {
+        assert_eq!(lerp(2.0, 6.0, 0.0), 2.0);
+        assert_eq!(lerp(2.0, 6.0, 1.0), 6.0);
+        assert_eq!(lerp(2.0, 6.0, 0.25), 3.0);
+    }
+
+    #[test]
+    fn values_interpolate_and_hold_outside_the_keys() {
+        let k = keys(&[(1.0, 10.0), (3.0, 30.0)]);
+        assert_eq!(sample(&k, 0.0), Some(10.0));
+        assert_eq!(sample(&k, 2.0), Some(20.0));
+        assert_eq!(sample(&k, 9.0), Some(30.0));
+        assert_eq!(sample::<f32>(&[], 1.0), None);
+    }
+
+    #[test]
+    fn the_first_keys_curve_shapes_the_segment() {
+        let mut k = keys(&[(0.0, 0.0), (1.0, 10.0)]);
+        k[0].curve = Curve::Stepped;
+        assert_eq!(sample(&k, 0.99), Some(0.0));
+        assert_eq!(sample(&k, 1.0), Some(10.0));
+        k[0].curve = Curve::Smoothstep;
+        assert_eq!(sample(&k, 0.5), Some(5.0));
+        assert!((sample(&k, 0.25).unwrap() - 1.5625).abs() < 1e-6);
+    }
+
+    #[test]
+    fn rotation_takes_the_shortest_arc() {
+        let k = keys(&[(0.0, 170.0), (1.0, -170.0)]);
+        let quarter = sample_rotation(&k, 0.25).unwrap();
+        assert!((quarter - 175.0).abs() < 1e-4, "{quarter}");
+    }
+}

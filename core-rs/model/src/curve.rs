@@ -1,0 +1,111 @@
+/// How a value moves from one key to the next.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Curve {
+    #[default]
+    Linear,
+    /// Holds the key's value until the next key.
+    Stepped,
+    /// Ease in and out, `3x² − 2x³`: zero slope at both keys (the design thesis's
+    /// ease-in-out with its erratum fixed).
+    Smoothstep,
+    /// CSS-style cubic Bézier from (0, 0) to (1, 1) through (x1, y1) and (x2, y2), with
+    /// x1, x2 in [0, 1] so that time runs forwards.
+    Bezier { x1: f32, y1: f32, x2: f32, y2: f32 },
+}
+
+impl Curve {
+    /// Eases `x` in [0, 1] (the fraction of time between two keys) into the fraction of
+    /// the value change.
+    pub fn ease(&self, x: f32) -> f32 {
+        match *self {
+            Curve::Linear => x,
+            Curve::Stepped => {
+                if x >= 1.0 {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            Curve::Smoothstep => x * x * (3.0 - 2.0 * x),
+            Curve::Bezier { x1, y1, x2, y2 } => bezier_y_at_x(x1, y1, x2, y2, x),
+        }
+    }
+}
+
+/// One coordinate of the cubic Bézier with end points 0 and 1 at parameter `s`.
+fn cubic(p1: f32, p2: f32, s: f32) -> f32 {
+    let u = 1.0 - s;
+    3.0 * u * u * s * p1 + 3.0 * u * s * s * p2 + s * s * s
+}
+
+fn cubic_slope(p1: f32, p2: f32, s: f32) -> f32 {
+    let u = 1.0 - s;
+    3.0 * u * u * p1 + 6.0 * u * s * (p2 - p1) + 3.0 * s * s * (1.0 - p2)
+}
+
+/// Solves x(s) = x for s (Newton's method, bisection when the slope is flat), then
+/// returns y(s). x(s) is monotone because x1, x2 lie in [0, 1]; the result is within
+/// 1e-6 in s, far inside the 1e-4 the format promises.
+fn bezier_y_at_x(x1: f32, y1: f32, x2: f32, y2: f32, x: f32) -> f32 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    if x >= 1.0 {
+        return 1.0;
+    }
+    let mut s = x;
+    for _ in 0..6 {
+        let error = cubic(x1, x2, s) - x;
+        if error.abs() < 1e-6 {
+            return cubic(y1, y2, s);
+        }
+        let slope = cubic_slope(x1, x2, s);
+        if slope.abs() < 1e-4 {
+            break;
+        }
+        s = (s - error / slope).clamp(0.0, 1.0);
+    }
+    let (mut lo, mut hi) = (0.0f32, 1.0f32);
+    for _ in 0..24 {
+        s = 0.5 * (lo + hi);
+        if cubic(x1, x2, s) < x {
+            lo = s;
+        } else {
+            hi = s;
+        }
+    }
+    cubic(y1, y2, 0.5 * (lo + hi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_curve_starts_at_0_and_ends_at_1() {
+        let curves = [Curve::Linear, Curve::Smoothstep, Curve::Bezier { x1: 0.42, y1: 0.0, x2: 0.58, y2: 1.0 }];
+        for c in curves {
+            assert_eq!(c.ease(0.0), 0.0, "{c:?}");
+            assert!((c.ease(1.0) - 1.0).abs() < 1e-6, "{c:?}");
+        }
+        assert_eq!(Curve::Stepped.ease(0.999), 0.0);
+    }
+
+    #[test]
+    fn smoothstep_is_the_corrected_thesis_curve() {
+        assert_eq!(Curve::Smoothstep.ease(0.5), 0.5);
+        assert!((Curve::Smoothstep.ease(0.25) - 0.15625).abs() < 1e-7);
+    }
+
+    #[test]
+    fn css_ease_matches_known_values() {
+        // CSS `ease` = cubic-bezier(0.25, 0.1, 0.25, 1); at x = 0.5 it is ≈ 0.8024.
+        let ease = Curve::Bezier { x1: 0.25, y1: 0.1, x2: 0.25, y2: 1.0 };
+        assert!((ease.ease(0.5) - 0.8024).abs() < 1e-3, "{}", ease.ease(0.5));
+        let linear = Curve::Bezier { x1: 0.3, y1: 0.3, x2: 0.7, y2: 0.7 };
+        for i in 0..=20 {
+            let x = i as f32 / 20.0;
+            assert!((linear.ease(x) - x).abs() < 1e-4);
+        }
+    }
+}

@@ -1,0 +1,528 @@
+//! Validation of a file document into a [`Document`]: every problem is collected with a
+//! path to it (`animations.walk.bones.arm.rotate[3].time: NaN`), not just the first.
+
+use crate::document::*;
+use crate::file::{CurveName, FileAttachment, FileColorKey, FileCurve, FileDocument, FileValueKey, FileVectorKey};
+use crate::{Curve, ImageAsset, LoadError};
+use std::collections::{BTreeMap, HashMap};
+use std::fmt::Display;
+
+/// Upper bounds that keep a hostile file from exhausting memory.
+const MAX_BONES: usize = 10_000;
+const MAX_SLOTS: usize = 10_000;
+const MAX_KEYS: usize = 1_000_000;
+/// More problems than this are summarised, so a broken file gives a readable message.
+const MAX_PROBLEMS: usize = 50;
+
+pub(crate) struct Validator<'a> {
+    file: &'a FileDocument,
+    images: &'a [ImageAsset],
+    problems: Vec<String>,
+    keys: usize,
+    attachment_names: Vec<String>,
+    parameters: Vec<String>,
+}
+
+/// The index of `name` in `names`, adding it when new.
+fn intern(names: &mut Vec<String>, name: &str) -> usize {
+    names.iter().position(|n| n == name).unwrap_or_else(|| {
+        names.push(name.to_owned());
+        names.len() - 1
+    })
+}
+
+impl<'a> Validator<'a> {
+    pub fn new(file: &'a FileDocument, images: &'a [ImageAsset]) -> Self {
+        Self { file, images, problems: Vec::new(), keys: 0, attachment_names: Vec::new(), parameters: Vec::new() }
+    }
+
+    fn problem(&mut self, path: impl Display, what: impl Display) {
+        if self.problems.len() < MAX_PROBLEMS {
+            self.problems.push(format!("{path}: {what}"));
+        } else if self.problems.len() == MAX_PROBLEMS {
+            self.problems.push("… and more".into());
+        }
+    }
+
+    fn finite(&mut self, path: impl Display, values: &[f32]) {
+        if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+            self.problem(path, format!("{v} is not a finite number"));
+        }
+    }
+
+    /// Maps names to indices, reporting empty and repeated names.
+    fn names<'n>(&mut self, what: &str, names: impl Iterator<Item = &'n str>) -> HashMap<&'n str, usize> {
+        let mut index = HashMap::new();
+        for (i, name) in names.enumerate() {
+            if name.is_empty() {
+                self.problem(format!("{what}[{i}].name"), "is empty");
+            } else if index.insert(name, i).is_some() {
+                self.problem(format!("{what}.{name}"), "the name is used twice; names must be unique");
+            }
+        }
+        index
+    }
+
+    /// The validated document, without its images (the caller owns and moves them in).
+    pub fn finish(mut self) -> Result<Document, LoadError> {
+        let file = self.file;
+        if file.version == 0 {
+            self.problem("version", "must be 1 or more");
+        }
+        if file.bones.len() > MAX_BONES || file.slots.len() > MAX_SLOTS {
+            return Err(LoadError::Invalid(vec![format!(
+                "too many bones or slots (limits: {MAX_BONES} bones, {MAX_SLOTS} slots)"
+            )]));
+        }
+        let image_index = self.names("images", file.images.iter().map(|i| i.name.as_str()));
+        let bone_index = self.names("bones", file.bones.iter().map(|b| b.name.as_str()));
+        let slot_index = self.names("slots", file.slots.iter().map(|s| s.name.as_str()));
+        let event_index = self.names("events", file.events.iter().map(|e| e.name.as_str()));
+        self.names("skins", file.skins.iter().map(|s| s.name.as_str()));
+        let animation_index = self.names("animations", file.animations.iter().map(|a| a.name.as_str()));
+        self.names("blendSpaces", file.blend_spaces.iter().map(|b| b.name.as_str()));
+
+        let bones = self.bones(&bone_index);
+        let update_order = self.update_order(&bones);
+        let skins = self.skins(&slot_index, &image_index);
+        let slots = self.slots(&bone_index, &skins);
+        let events = file
+            .events
+            .iter()
+            .map(|e| {
+                self.finite(format!("events.{}.float", e.name), &[e.float]);
+                EventDef { name: e.name.clone(), int: e.int, float: e.float, string: e.string.clone() }
+            })
+            .collect::<Vec<_>>();
+        let animations = file
+            .animations
+            .iter()
+            .map(|a| self.animation(a, &bone_index, &slot_index, &event_index, &events, &skins))
+            .collect();
+        let blend_spaces = self.blend_spaces(&animation_index);
+        if !self.problems.is_empty() {
+            return Err(LoadError::Invalid(self.problems));
+        }
+        Ok(Document {
+            name: file.name.clone(),
+            bones,
+            update_order,
+            slots,
+            skins,
+            attachment_names: self.attachment_names,
+            images: Vec::new(),
+            events,
+            animations,
+            blend_spaces,
+            parameters: self.parameters,
+        })
+    }
+
+    fn bones(&mut self, index: &HashMap<&str, usize>) -> Vec<Bone> {
+        let file = self.file;
+        file.bones
+            .iter()
+            .map(|b| {
+                let parent = b.parent.as_ref().and_then(|p| {
+                    let found = index.get(p.as_str()).copied();
+                    if found.is_none() {
+                        self.problem(format!("bones.{}.parent", b.name), format!("bone '{p}' does not exist"));
+                    }
+                    found
+                });
+                let setup = Transform {
+                    x: b.x,
+                    y: b.y,
+                    rotation: b.rotation,
+                    scale_x: b.scale_x,
+                    scale_y: b.scale_y,
+                    shear_x: b.shear_x,
+                    shear_y: b.shear_y,
+                };
+                self.finite(
+                    format!("bones.{}", b.name),
+                    &[b.length, b.x, b.y, b.rotation, b.scale_x, b.scale_y, b.shear_x, b.shear_y],
+                );
+                Bone { name: b.name.clone(), parent, length: b.length, setup, inherit: b.inherit }
+            })
+            .collect()
+    }
+
+    /// Orders bones parents-first; a parent chain that loops back is reported with its path.
+    fn update_order(&mut self, bones: &[Bone]) -> Vec<usize> {
+        #[derive(Clone, Copy, PartialEq)]
+        enum Mark {
+            New,
+            Visiting,
+            Done,
+        }
+        let mut marks = vec![Mark::New; bones.len()];
+        let mut order = Vec::with_capacity(bones.len());
+        for start in 0..bones.len() {
+            let mut chain: Vec<usize> = Vec::new();
+            let mut at = Some(start);
+            while let Some(i) = at {
+                match marks[i] {
+                    Mark::Done => break,
+                    Mark::Visiting => {
+                        // The last bone on the chain has `i` as its parent, closing the loop.
+                        let child = chain[chain.len() - 1];
+                        let from = chain.iter().position(|&c| c == i).unwrap_or(0);
+                        let mut path: Vec<&str> = chain[from..].iter().map(|&c| bones[c].name.as_str()).collect();
+                        path.push(&bones[i].name);
+                        self.problem(
+                            format!("bones.{}.parent", bones[child].name),
+                            format!("'{}' makes a cycle ({})", bones[i].name, path.join(" → ")),
+                        );
+                        break;
+                    }
+                    Mark::New => {
+                        marks[i] = Mark::Visiting;
+                        chain.push(i);
+                        at = bones[i].parent;
+                    }
+                }
+            }
+            // `chain` runs child → ancestor, so the reverse is parents first.
+            for &i in chain.iter().rev() {
+                marks[i] = Mark::Done;
+                order.push(i);
+            }
+        }
+        order
+    }
+
+    fn color(&mut self, path: impl Display, hex: &str, with_alpha: bool) -> [f32; 4] {
+        let digits = if with_alpha { 8 } else { 6 };
+        let value = (hex.len() == digits).then(|| u32::from_str_radix(hex, 16).ok()).flatten();
+        match value {
+            Some(v) => {
+                let v = if with_alpha { v } else { (v << 8) | 0xff };
+                let channel = |shift: u32| ((v >> shift) & 0xff) as f32 / 255.0;
+                [channel(24), channel(16), channel(8), channel(0)]
+            }
+            None => {
+                let form = if with_alpha { "RRGGBBAA" } else { "RRGGBB" };
+                self.problem(path, format!("'{hex}' is not a {form} hex colour"));
+                [1.0; 4]
+            }
+        }
+    }
+
+    /// The interned name of an attachment that some skin defines for `slot`.
+    fn attachment_name(&mut self, path: String, skins: &[Skin], slot: usize, name: &str) -> Option<usize> {
+        let id = self.attachment_names.iter().position(|n| n == name);
+        match id.filter(|id| skins.iter().any(|s| s.attachments[slot].contains_key(id))) {
+            Some(id) => Some(id),
+            None => {
+                self.problem(path, format!("attachment '{name}' is not in any skin for this slot"));
+                None
+            }
+        }
+    }
+
+    fn slots(&mut self, bone_index: &HashMap<&str, usize>, skins: &[Skin]) -> Vec<Slot> {
+        let file = self.file;
+        file.slots
+            .iter()
+            .enumerate()
+            .map(|(slot, s)| {
+                let path = format!("slots.{}", s.name);
+                let bone = bone_index.get(s.bone.as_str()).copied().unwrap_or_else(|| {
+                    self.problem(format!("{path}.bone"), format!("bone '{}' does not exist", s.bone));
+                    0
+                });
+                let color = match &s.color {
+                    Some(hex) => self.color(format!("{path}.color"), hex, true),
+                    None => [1.0; 4],
+                };
+                let dark = s.dark.as_ref().map(|hex| {
+                    let [r, g, b, _] = self.color(format!("{path}.dark"), hex, false);
+                    [r, g, b]
+                });
+                self.finite(format!("{path}.blur"), &[s.blur]);
+                if s.blur < 0.0 {
+                    self.problem(format!("{path}.blur"), "must not be negative");
+                }
+                let attachment = s
+                    .attachment
+                    .as_ref()
+                    .and_then(|name| self.attachment_name(format!("{path}.attachment"), skins, slot, name));
+                Slot { name: s.name.clone(), bone, attachment, color, dark, blend: s.blend, blur: s.blur }
+            })
+            .collect()
+    }
+
+    fn skins(&mut self, slot_index: &HashMap<&str, usize>, image_index: &HashMap<&str, usize>) -> Vec<Skin> {
+        let file = self.file;
+        let images = self.images;
+        file.skins
+            .iter()
+            .map(|skin| {
+                let mut attachments = vec![BTreeMap::new(); file.slots.len()];
+                for (slot_name, entries) in &skin.attachments {
+                    let Some(&slot) = slot_index.get(slot_name.as_str()) else {
+                        self.problem(format!("skins.{}.attachments.{slot_name}", skin.name), "no slot has this name");
+                        continue;
+                    };
+                    for (name, attachment) in entries {
+                        let path = format!("skins.{}.attachments.{slot_name}.{name}", skin.name);
+                        let FileAttachment::Region(r) = attachment;
+                        let Some(&image) = image_index.get(r.image.as_str()) else {
+                            self.problem(format!("{path}.image"), format!("image '{}' does not exist", r.image));
+                            continue;
+                        };
+                        let region = RegionAttachment {
+                            image,
+                            x: r.x,
+                            y: r.y,
+                            rotation: r.rotation,
+                            scale_x: r.scale_x,
+                            scale_y: r.scale_y,
+                            width: r.width.unwrap_or(images[image].width as f32),
+                            height: r.height.unwrap_or(images[image].height as f32),
+                        };
+                        self.finite(&path, &[r.x, r.y, r.rotation, r.scale_x, r.scale_y, region.width, region.height]);
+                        let id = intern(&mut self.attachment_names, name);
+                        attachments[slot].insert(id, Attachment::Region(region));
+                    }
+                }
+                Skin { name: skin.name.clone(), attachments }
+            })
+            .collect()
+    }
+
+    fn curve(&mut self, path: &str, curve: &FileCurve) -> Curve {
+        match *curve {
+            FileCurve::Linear | FileCurve::Named(CurveName::Linear) => Curve::Linear,
+            FileCurve::Named(CurveName::Stepped) => Curve::Stepped,
+            FileCurve::Named(CurveName::Smoothstep) => Curve::Smoothstep,
+            FileCurve::Bezier([x1, y1, x2, y2]) => {
+                self.finite(format!("{path}.curve"), &[x1, y1, x2, y2]);
+                if !(0.0..=1.0).contains(&x1) || !(0.0..=1.0).contains(&x2) {
+                    self.problem(
+                        format!("{path}.curve"),
+                        "Bézier x1 and x2 must lie in [0, 1] so that time runs forwards",
+                    );
+                    return Curve::Linear;
+                }
+                Curve::Bezier { x1, y1, x2, y2 }
+            }
+        }
+    }
+
+    /// Checks a key's time and value and converts its curve.
+    fn key<V>(&mut self, path: &str, time: f32, values: &[f32], value: V, curve: &FileCurve) -> Key<V> {
+        self.keys += 1;
+        if !time.is_finite() || time < 0.0 {
+            self.problem(format!("{path}.time"), format!("{time}; times must be finite and not negative"));
+        }
+        self.finite(path, values);
+        let curve = self.curve(path, curve);
+        Key { time, value, curve }
+    }
+
+    fn value_keys(&mut self, path: &str, keys: &[FileValueKey]) -> Vec<Key<f32>> {
+        let keys = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| self.key(&format!("{path}[{i}]"), k.time, &[k.value], k.value, &k.curve))
+            .collect();
+        sorted(keys)
+    }
+
+    fn vector_keys(&mut self, path: &str, keys: &[FileVectorKey]) -> Vec<Key<[f32; 2]>> {
+        let keys = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| self.key(&format!("{path}[{i}]"), k.time, &[k.x, k.y], [k.x, k.y], &k.curve))
+            .collect();
+        sorted(keys)
+    }
+
+    fn color_keys(&mut self, path: &str, keys: &[FileColorKey], with_alpha: bool) -> Vec<Key<[f32; 4]>> {
+        let keys = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| {
+                let path = format!("{path}[{i}]");
+                let color = self.color(format!("{path}.color"), &k.color, with_alpha);
+                self.key(&path, k.time, &[], color, &k.curve)
+            })
+            .collect();
+        sorted(keys)
+    }
+
+    fn time(&mut self, path: String, time: f32) {
+        self.keys += 1;
+        if !time.is_finite() || time < 0.0 {
+            self.problem(format!("{path}.time"), format!("{time}; times must be finite and not negative"));
+        }
+    }
+
+    fn animation(
+        &mut self,
+        anim: &crate::file::FileAnimation,
+        bone_index: &HashMap<&str, usize>,
+        slot_index: &HashMap<&str, usize>,
+        event_index: &HashMap<&str, usize>,
+        events: &[EventDef],
+        skins: &[Skin],
+    ) -> Animation {
+        let base = format!("animations.{}", anim.name);
+        let mut bones = Vec::with_capacity(anim.bones.len());
+        for (bone_name, t) in &anim.bones {
+            let path = format!("{base}.bones.{bone_name}");
+            let Some(&bone) = bone_index.get(bone_name.as_str()) else {
+                self.problem(path, "no bone has this name");
+                continue;
+            };
+            bones.push(BoneTimeline {
+                bone,
+                rotate: self.value_keys(&format!("{path}.rotate"), &t.rotate),
+                translate: self.vector_keys(&format!("{path}.translate"), &t.translate),
+                scale: self.vector_keys(&format!("{path}.scale"), &t.scale),
+                shear: self.vector_keys(&format!("{path}.shear"), &t.shear),
+            });
+        }
+        let mut slots = Vec::with_capacity(anim.slots.len());
+        for (slot_name, t) in &anim.slots {
+            let path = format!("{base}.slots.{slot_name}");
+            let Some(&slot) = slot_index.get(slot_name.as_str()) else {
+                self.problem(path, "no slot has this name");
+                continue;
+            };
+            let dark = self
+                .color_keys(&format!("{path}.dark"), &t.dark, false)
+                .into_iter()
+                .map(|k| Key { time: k.time, value: [k.value[0], k.value[1], k.value[2]], curve: k.curve })
+                .collect();
+            let mut attachment = Vec::with_capacity(t.attachment.len());
+            for (i, k) in t.attachment.iter().enumerate() {
+                let key_path = format!("{path}.attachment[{i}]");
+                self.time(key_path.clone(), k.time);
+                let name = match &k.name {
+                    Some(n) => match self.attachment_name(format!("{key_path}.name"), skins, slot, n) {
+                        Some(id) => Some(id),
+                        None => continue,
+                    },
+                    None => None,
+                };
+                attachment.push(AttachmentKey { time: k.time, name });
+            }
+            attachment.sort_by(|a, b| a.time.total_cmp(&b.time));
+            slots.push(SlotTimeline {
+                slot,
+                color: self.color_keys(&format!("{path}.color"), &t.color, true),
+                dark,
+                attachment,
+            });
+        }
+        let mut draw_order = Vec::with_capacity(anim.draw_order.len());
+        for (i, k) in anim.draw_order.iter().enumerate() {
+            let path = format!("{base}.drawOrder[{i}]");
+            self.time(path.clone(), k.time);
+            let order = k.order.as_ref().map(|names| {
+                let order: Vec<usize> = names.iter().filter_map(|n| slot_index.get(n.as_str()).copied()).collect();
+                let mut seen = vec![false; slot_index.len()];
+                let complete = order.len() == names.len()
+                    && names.len() == slot_index.len()
+                    && order.iter().all(|&s| !std::mem::replace(&mut seen[s], true));
+                if !complete {
+                    self.problem(format!("{path}.order"), "must name every slot exactly once");
+                }
+                order
+            });
+            draw_order.push(DrawOrderKey { time: k.time, order });
+        }
+        draw_order.sort_by(|a, b| a.time.total_cmp(&b.time));
+        let mut keyed_events = Vec::with_capacity(anim.events.len());
+        for (i, k) in anim.events.iter().enumerate() {
+            let path = format!("{base}.events[{i}]");
+            self.time(path.clone(), k.time);
+            let Some(&event) = event_index.get(k.name.as_str()) else {
+                self.problem(format!("{path}.name"), format!("event '{}' is not defined in events", k.name));
+                continue;
+            };
+            let def = &events[event];
+            let float = k.float.unwrap_or(def.float);
+            self.finite(format!("{path}.float"), &[float]);
+            keyed_events.push(EventKey {
+                time: k.time,
+                event,
+                int: k.int.unwrap_or(def.int),
+                float,
+                string: k.string.clone().unwrap_or_else(|| def.string.clone()),
+            });
+        }
+        keyed_events.sort_by(|a, b| a.time.total_cmp(&b.time));
+        if self.keys > MAX_KEYS {
+            self.problem(&base, format!("the document has more than {MAX_KEYS} keys"));
+        }
+        let last_key =
+            bones
+                .iter()
+                .flat_map(|t| [last_time(&t.rotate), last_time(&t.translate), last_time(&t.scale), last_time(&t.shear)])
+                .chain(slots.iter().flat_map(|t| {
+                    [last_time(&t.color), last_time(&t.dark), t.attachment.last().map_or(0.0, |k| k.time)]
+                }))
+                .chain(draw_order.last().map(|k| k.time))
+                .chain(keyed_events.last().map(|k| k.time))
+                .fold(0.0f32, f32::max);
+        let duration = anim.duration.unwrap_or(last_key);
+        if !duration.is_finite() || duration < 0.0 {
+            self.problem(format!("{base}.duration"), format!("{duration}; it must be finite and not negative"));
+        }
+        Animation { name: anim.name.clone(), duration, bones, slots, draw_order, events: keyed_events }
+    }
+
+    fn blend_spaces(&mut self, animation_index: &HashMap<&str, usize>) -> Vec<BlendSpace> {
+        let file = self.file;
+        file.blend_spaces
+            .iter()
+            .map(|space| {
+                let path = format!("blendSpaces.{}", space.name);
+                let dims = space.parameters.len();
+                if !(1..=2).contains(&dims) {
+                    self.problem(format!("{path}.parameters"), "needs one or two parameter names");
+                }
+                if space.points.is_empty() {
+                    self.problem(format!("{path}.points"), "needs at least one point");
+                }
+                let mut points = Vec::with_capacity(space.points.len());
+                for (i, p) in space.points.iter().enumerate() {
+                    let point_path = format!("{path}.points[{i}]");
+                    let Some(&animation) = animation_index.get(p.animation.as_str()) else {
+                        self.problem(
+                            format!("{point_path}.animation"),
+                            format!("animation '{}' does not exist", p.animation),
+                        );
+                        continue;
+                    };
+                    if p.at.len() != dims {
+                        self.problem(format!("{point_path}.at"), format!("needs {dims} coordinates"));
+                        continue;
+                    }
+                    self.finite(format!("{point_path}.at"), &p.at);
+                    let at = [p.at[0], p.at.get(1).copied().unwrap_or(0.0)];
+                    if points.iter().any(|q: &BlendPoint| q.at == at) {
+                        self.problem(format!("{point_path}.at"), "two points share this position");
+                    }
+                    points.push(BlendPoint { animation, at });
+                }
+                let parameters = space.parameters.iter().map(|p| intern(&mut self.parameters, p)).collect();
+                BlendSpace { name: space.name.clone(), parameters, points }
+            })
+            .collect()
+    }
+}
+
+fn last_time<V>(keys: &[Key<V>]) -> f32 {
+    keys.last().map_or(0.0, |k| k.time)
+}
+
+/// Keys in time order; keys with equal times keep their file order.
+fn sorted<V>(mut keys: Vec<Key<V>>) -> Vec<Key<V>> {
+    keys.sort_by(|a, b| a.time.total_cmp(&b.time));
+    keys
+}
