@@ -86,6 +86,51 @@ pub fn sample_rotation(keys: &[Key<f32>], time: f32) -> Option<f32> {
 mod tests {
     use super::*;
     use gelenk_model::Curve;
+    use proptest::prelude::*;
+
+    fn any_curve() -> impl Strategy<Value = Curve> {
+        prop_oneof![
+            Just(Curve::Linear),
+            Just(Curve::Stepped),
+            Just(Curve::Smoothstep),
+            (0.0f32..=1.0, -2.0f32..3.0, 0.0f32..=1.0, -2.0f32..3.0).prop_map(|(x1, y1, x2, y2)| Curve::Bezier {
+                x1,
+                y1,
+                x2,
+                y2
+            }),
+        ]
+    }
+
+    proptest! {
+        #[test]
+        fn sampling_at_a_key_gives_its_value(
+            raw in proptest::collection::vec((0.01f32..2.0, -500.0f32..500.0, any_curve()), 1..10),
+        ) {
+            let mut time = 0.0;
+            let keys: Vec<Key<f32>> = raw
+                .into_iter()
+                .map(|(gap, value, curve)| {
+                    time += gap;
+                    Key { time, value, curve }
+                })
+                .collect();
+            for k in &keys {
+                prop_assert_eq!(sample(&keys, k.time), Some(k.value));
+            }
+        }
+
+        #[test]
+        fn rotation_turns_along_the_shorter_arc(a in -720.0f32..720.0, b in -720.0f32..720.0, x in 0.0f32..=1.0) {
+            let keys = [Key { time: 0.0, value: a, curve: Curve::Linear }, Key { time: 1.0, value: b, curve: Curve::Linear }];
+            let r = sample_rotation(&keys, x).unwrap();
+            let arc = wrap_degrees(b - a);
+            // The angle travelled so far is the fraction x of the shorter arc, never more than 180°.
+            prop_assert!(arc.abs() <= 180.0);
+            prop_assert!((r - (a + arc * x)).abs() < 1e-2);
+            prop_assert!(wrap_degrees(sample_rotation(&keys, 1.0).unwrap() - b).abs() < 1e-3);
+        }
+    }
 
     fn keys(pairs: &[(f32, f32)]) -> Vec<Key<f32>> {
         pairs.iter().map(|&(time, value)| Key { time, value, curve: Curve::Linear }).collect()

@@ -10,6 +10,7 @@ usage:
   gelenk pose FILE.gelenk [--animation NAME] [--time SECONDS] [--json]
   gelenk render FILE.gelenk [--animation NAME] [--time SECONDS] [--width W] [--height H]
                 [--background transparent|RRGGBB] -o OUT.png
+  gelenk simulate FILE.gelenk SCENARIO.json   (mixer steps in, sampled world matrices out as JSON)
   gelenk pack PROJECT.json -o OUT.gelenk   (images are read from images/NAME.png beside the JSON)";
 
 #[derive(Debug, thiserror::Error)]
@@ -35,6 +36,7 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
             render(&Args::parse(rest, &["--animation", "--time", "--width", "--height", "--background", "-o"], &[])?)
         }
         "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
+        "simulate" => simulate(&Args::parse(rest, &[], &[])?),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(())
@@ -145,6 +147,18 @@ fn render(args: &Args) -> Result<(), CliError> {
     let (doc, instance) = posed(args)?;
     let png = gelenk_render::gpu::render_png(&doc, &instance, width, height, background)?;
     write(out, &png)
+}
+
+fn simulate(args: &Args) -> Result<(), CliError> {
+    let [file, scenario_path] = args.positional.as_slice() else {
+        return Err(CliError::Usage("simulate needs FILE.gelenk and SCENARIO.json".into()));
+    };
+    let doc = load(file)?;
+    let scenario: crate::simulate::Scenario = serde_json::from_slice(&read(scenario_path)?)
+        .map_err(|e| CliError::Io { path: scenario_path.clone(), message: format!("not a scenario: {e}") })?;
+    let result = crate::simulate::simulate(&doc, &scenario).map_err(CliError::Input)?;
+    println!("{result}");
+    Ok(())
 }
 
 fn pack(args: &Args) -> Result<(), CliError> {

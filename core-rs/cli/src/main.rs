@@ -2,6 +2,7 @@
 
 mod args;
 mod commands;
+mod simulate;
 
 use std::process::ExitCode;
 

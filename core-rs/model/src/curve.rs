@@ -43,10 +43,14 @@ fn cubic_slope(p1: f32, p2: f32, s: f32) -> f32 {
     3.0 * u * u * p1 + 6.0 * u * s * (p2 - p1) + 3.0 * s * s * (1.0 - p2)
 }
 
-/// Solves x(s) = x for s (Newton's method, bisection when the slope is flat), then
-/// returns y(s). x(s) is monotone because x1, x2 lie in [0, 1]; the result is within
-/// 1e-6 in s, far inside the 1e-4 the format promises.
 fn bezier_y_at_x(x1: f32, y1: f32, x2: f32, y2: f32, x: f32) -> f32 {
+    cubic(y1, y2, bezier_parameter(x1, x2, x))
+}
+
+/// The curve parameter s where the Bézier's time coordinate x(s) equals `x` (Newton's
+/// method, bisection where the slope is flat). x(s) is monotone because x1, x2 lie in
+/// [0, 1]; the result is within 1e-6 in x, far inside the 1e-4 the format promises.
+pub fn bezier_parameter(x1: f32, x2: f32, x: f32) -> f32 {
     if x <= 0.0 {
         return 0.0;
     }
@@ -57,7 +61,7 @@ fn bezier_y_at_x(x1: f32, y1: f32, x2: f32, y2: f32, x: f32) -> f32 {
     for _ in 0..6 {
         let error = cubic(x1, x2, s) - x;
         if error.abs() < 1e-6 {
-            return cubic(y1, y2, s);
+            return s;
         }
         let slope = cubic_slope(x1, x2, s);
         if slope.abs() < 1e-4 {
@@ -67,19 +71,38 @@ fn bezier_y_at_x(x1: f32, y1: f32, x2: f32, y2: f32, x: f32) -> f32 {
     }
     let (mut lo, mut hi) = (0.0f32, 1.0f32);
     for _ in 0..24 {
-        s = 0.5 * (lo + hi);
-        if cubic(x1, x2, s) < x {
-            lo = s;
+        let mid = 0.5 * (lo + hi);
+        if cubic(x1, x2, mid) < x {
+            lo = mid;
         } else {
-            hi = s;
+            hi = mid;
         }
     }
-    cubic(y1, y2, 0.5 * (lo + hi))
+    0.5 * (lo + hi)
+}
+
+/// The Bézier's time coordinate at parameter `s` (for tests of the solver).
+pub fn bezier_time(x1: f32, x2: f32, s: f32) -> f32 {
+    cubic(x1, x2, s)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn bezier_time_is_solved_accurately_and_monotonically(
+            x1 in 0.0f32..=1.0, x2 in 0.0f32..=1.0, a in 0.0f32..=1.0, b in 0.0f32..=1.0,
+        ) {
+            let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+            let (s_lo, s_hi) = (bezier_parameter(x1, x2, lo), bezier_parameter(x1, x2, hi));
+            prop_assert!(s_lo <= s_hi + 1e-6, "s({lo}) = {s_lo} > s({hi}) = {s_hi}");
+            prop_assert!((bezier_time(x1, x2, s_lo) - lo).abs() < 1e-4);
+            prop_assert!((bezier_time(x1, x2, s_hi) - hi).abs() < 1e-4);
+        }
+    }
 
     #[test]
     fn every_curve_starts_at_0_and_ends_at_1() {

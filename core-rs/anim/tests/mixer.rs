@@ -1,0 +1,233 @@
+//! The mixer's promises: looping is seamless, masks and weights confine layers, additive
+//! layers add, crossfades are continuous, events fire once per crossing, blend spaces
+//! weigh correctly.
+
+use gelenk_anim::blend::blend_weights;
+use gelenk_anim::{bone_mask, LocalPose, Mixer, MixerEvent, PlayOptions, Source};
+use gelenk_model::file::FileDocument;
+use gelenk_model::{Document, Transform};
+use proptest::prelude::*;
+
+const DOC: &str = r#"{
+  "format": "gelenk", "version": 1,
+  "bones": [
+    {"name": "root"},
+    {"name": "body", "parent": "root", "y": 10},
+    {"name": "arm", "parent": "body", "x": 2, "rotation": -90},
+    {"name": "hand", "parent": "arm", "x": 5},
+    {"name": "leg", "parent": "root", "rotation": -90}
+  ],
+  "events": [{"name": "step", "int": 1}, {"name": "mid"}],
+  "animations": [
+    {"name": "swing", "duration": 1,
+     "bones": {
+       "arm": {"rotate": [{"time": 0, "value": -20, "curve": "smoothstep"}, {"time": 0.5, "value": 20}, {"time": 1, "value": -20}]},
+       "leg": {"rotate": [{"time": 0, "value": 15}, {"time": 0.5, "value": -15, "curve": [0.4, 0, 0.6, 1]}, {"time": 1, "value": 15}]},
+       "body": {"translate": [{"time": 0, "x": 0, "y": 0}, {"time": 0.25, "x": 0, "y": 3}, {"time": 0.5, "x": 0, "y": 0}, {"time": 0.75, "x": 0, "y": 3}, {"time": 1, "x": 0, "y": 0}]}
+     },
+     "events": [{"time": 0, "name": "step"}, {"time": 0.5, "name": "step", "int": 2}, {"time": 0.25, "name": "mid"}]},
+    {"name": "raise", "duration": 0.8,
+     "bones": {
+       "arm": {"rotate": [{"time": 0, "value": 150}, {"time": 0.4, "value": 170}, {"time": 0.8, "value": 150}]},
+       "hand": {"rotate": [{"time": 0, "value": 0}, {"time": 0.8, "value": 30}], "scale": [{"time": 0, "x": 1, "y": 1}, {"time": 0.8, "x": 1.5, "y": 1}]}
+     }}
+  ],
+  "blendSpaces": [{"name": "move", "parameters": ["speed"], "points": [{"animation": "swing", "at": [0]}, {"animation": "raise", "at": [1]}]}]
+}"#;
+
+fn doc() -> Document {
+    let file: FileDocument = serde_json::from_str(DOC).unwrap();
+    Document::from_file(file, &[]).unwrap()
+}
+
+const SWING: Source = Source::Animation(0);
+const RAISE: Source = Source::Animation(1);
+
+fn pose(doc: &Document, mixer: &mut Mixer) -> LocalPose {
+    let mut pose = LocalPose::setup(doc);
+    mixer.apply(doc, &mut pose);
+    pose
+}
+
+fn max_difference(a: &LocalPose, b: &LocalPose) -> f32 {
+    let fields = |t: &Transform| [t.x, t.y, t.rotation, t.scale_x, t.scale_y, t.shear_x, t.shear_y];
+    a.bones
+        .iter()
+        .zip(&b.bones)
+        .flat_map(|(x, y)| fields(x).into_iter().zip(fields(y)).map(|(p, q)| (p - q).abs()))
+        .fold(0.0, f32::max)
+}
+
+fn playing(doc: &Document, source: Source, looping: bool) -> Mixer {
+    let mut mixer = Mixer::new(doc);
+    mixer.set(0, source, PlayOptions { looping, ..PlayOptions::default() });
+    mixer
+}
+
+proptest! {
+    #[test]
+    fn looping_is_seamless(t in 0.0f32..1.0, loops in 1u32..5) {
+        let doc = doc();
+        let mut a = playing(&doc, SWING, true);
+        a.seek(0, t);
+        let mut b = playing(&doc, SWING, true);
+        b.seek(0, t + loops as f32 * 1.0);
+        prop_assert!(max_difference(&pose(&doc, &mut a), &pose(&doc, &mut b)) < 1e-3);
+    }
+
+    #[test]
+    fn a_masked_layer_changes_only_its_bones(t in 0.0f32..2.0, weight in 0.0f32..1.0) {
+        let doc = doc();
+        let mut mixer = playing(&doc, SWING, true);
+        mixer.seek(0, t);
+        let below = pose(&doc, &mut mixer);
+        mixer.set(1, RAISE, PlayOptions::default());
+        mixer.seek(1, t);
+        mixer.set_weight(1, weight);
+        mixer.set_mask(1, Some(bone_mask(&doc, &[3], false)));
+        let layered = pose(&doc, &mut mixer);
+        for bone in [0, 1, 2, 4] {
+            prop_assert_eq!(layered.bones[bone], below.bones[bone], "bone {} changed", bone);
+        }
+    }
+
+    #[test]
+    fn an_additive_layer_with_weight_0_changes_nothing(t in 0.0f32..2.0) {
+        let doc = doc();
+        let mut mixer = playing(&doc, SWING, true);
+        mixer.seek(0, t);
+        let below = pose(&doc, &mut mixer);
+        mixer.set(1, RAISE, PlayOptions::default());
+        mixer.set_additive(1, true);
+        mixer.set_weight(1, 0.0);
+        prop_assert_eq!(pose(&doc, &mut mixer), below);
+    }
+
+    #[test]
+    fn blend_weights_sum_to_one_and_match_each_point(
+        raw in proptest::collection::vec((-10.0f32..10.0, -10.0f32..10.0), 1..7),
+        at in (-15.0f32..15.0, -15.0f32..15.0),
+    ) {
+        let mut points: Vec<[f32; 2]> = Vec::new();
+        for (x, y) in raw {
+            if points.iter().all(|p| (p[0] - x).abs() + (p[1] - y).abs() > 0.5) {
+                points.push([x, y]);
+            }
+        }
+        let mut w = vec![0.0; points.len()];
+        blend_weights(|i| points[i], [at.0, at.1], &mut w);
+        prop_assert!((w.iter().sum::<f32>() - 1.0).abs() < 1e-5, "{w:?}");
+        prop_assert!(w.iter().all(|&x| (0.0..=1.0 + 1e-6).contains(&x)));
+        for (i, p) in points.iter().enumerate() {
+            blend_weights(|k| points[k], *p, &mut w);
+            for (k, &x) in w.iter().enumerate() {
+                prop_assert!((x - if k == i { 1.0 } else { 0.0 }).abs() < 1e-5, "at point {i}: {w:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn events_fire_once_per_crossing_whatever_the_frame_steps(
+        steps in proptest::collection::vec(0.001f32..2.5, 1..40),
+    ) {
+        let doc = doc();
+        let mut mixer = playing(&doc, SWING, true);
+        let mut elapsed = 0.0f32;
+        for dt in &steps {
+            mixer.advance(&doc, *dt);
+            elapsed += dt;
+        }
+        let count = |key: usize| mixer.events().iter().filter(|e| matches!(e, MixerEvent::Event { key: k, .. } if *k == key)).count() as f32;
+        // Keys sorted by time: 0 at t = 0, 1 at 0.25, 2 at 0.5 of each 1 s loop ([start, end) crossings).
+        let expected = |offset: f32| (elapsed - offset).max(0.0).ceil();
+        // Float sums of the steps may sit within rounding of a boundary: allow that one.
+        for (key, offset) in [(0, 0.0), (1, 0.25), (2, 0.5)] {
+            let near = ((elapsed - offset).fract()).min(1.0 - (elapsed - offset).fract()) < 1e-4;
+            prop_assert!(near || count(key) == expected(offset), "key {key}: {} vs {}", count(key), expected(offset));
+        }
+        let completes = mixer.events().iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count() as f32;
+        prop_assert!(elapsed.fract() < 1e-4 || elapsed.fract() > 1.0 - 1e-4 || completes == elapsed.floor());
+    }
+}
+
+#[test]
+fn a_crossfade_starts_at_the_old_pose_and_ends_at_the_new_one_continuously() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, true);
+    mixer.seek(0, 0.3);
+    let old = pose(&doc, &mut mixer);
+    mixer.set(0, RAISE, PlayOptions { mix: 0.5, ..PlayOptions::default() });
+    let mut previous = pose(&doc, &mut mixer);
+    assert!(max_difference(&previous, &old) < 1e-4, "the crossfade starts at the old pose");
+    let dt = 0.005;
+    for _ in 0..100 {
+        mixer.advance(&doc, dt);
+        let now = pose(&doc, &mut mixer);
+        // Rotation keys here move at most ~100°/s, the mix adds ~330°/s: no jumps.
+        assert!(max_difference(&now, &previous) < 3.0, "jump of {}", max_difference(&now, &previous));
+        previous = now;
+    }
+    let mut new_only = playing(&doc, RAISE, true);
+    new_only.seek(0, 0.5);
+    assert!(max_difference(&previous, &pose(&doc, &mut new_only)) < 1e-4, "the crossfade ends at the new pose");
+}
+
+#[test]
+fn an_additive_layer_adds_its_difference_from_the_setup_pose() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, true);
+    mixer.seek(0, 0.5);
+    let below = pose(&doc, &mut mixer);
+    mixer.set(1, RAISE, PlayOptions::default());
+    mixer.set_additive(1, true);
+    mixer.set_weight(1, 0.5);
+    let added = pose(&doc, &mut mixer);
+    // raise at t = 0 keys the arm +150° from setup: half of it is added on top of swing.
+    assert!((added.bones[2].rotation - (below.bones[2].rotation + 75.0)).abs() < 1e-3);
+    assert_eq!(added.bones[4], below.bones[4], "bones raise does not key stay");
+}
+
+#[test]
+fn a_queued_animation_starts_when_the_current_one_ends() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, false);
+    mixer.add(&doc, 0, RAISE, PlayOptions::default(), None);
+    mixer.advance(&doc, 0.9);
+    assert_eq!(mixer.source(0), Some(SWING));
+    mixer.advance(&doc, 0.2);
+    assert_eq!(mixer.source(0), Some(RAISE));
+    assert!((mixer.time(0).unwrap() - 0.1).abs() < 1e-5, "the overshoot carries over");
+    assert!(mixer.events().iter().any(|e| matches!(e, MixerEvent::Complete { source: SWING, .. })));
+}
+
+#[test]
+fn a_blend_space_matches_each_animation_at_its_own_position() {
+    let doc = doc();
+    let speed = doc.parameter_index("speed").unwrap();
+    for (value, alone) in [(0.0, SWING), (1.0, RAISE)] {
+        let mut blended = playing(&doc, Source::BlendSpace(0), true);
+        blended.set_parameter(speed, value);
+        // Half a cycle in normalised time: 0.5 s of swing, 0.4 s of raise.
+        blended.seek(0, 0.5);
+        let mut single = playing(&doc, alone, true);
+        single.seek(0, 0.5 * doc.animations[if value == 0.0 { 0 } else { 1 }].duration);
+        assert!(max_difference(&pose(&doc, &mut blended), &pose(&doc, &mut single)) < 1e-4);
+    }
+    // Halfway, a cycle lasts the average duration (0.9 s).
+    let mut blended = playing(&doc, Source::BlendSpace(0), true);
+    blended.set_parameter(speed, 0.5);
+    blended.advance(&doc, 0.45);
+    assert!((blended.time(0).unwrap() - 0.5).abs() < 1e-5, "{:?}", blended.time(0));
+}
+
+#[test]
+fn one_large_step_fires_every_crossing_it_spans() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, true);
+    mixer.advance(&doc, 3.7);
+    let events = mixer.events();
+    let count =
+        |key: usize| events.iter().filter(|e| matches!(e, MixerEvent::Event { key: k, .. } if *k == key)).count();
+    assert_eq!([count(0), count(1), count(2)], [4, 4, 4]);
+    assert_eq!(events.iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count(), 3);
+}
