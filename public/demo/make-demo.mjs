@@ -668,10 +668,18 @@ function walk() {
   bones.head = { rotate: valueKeys((t) => -3 * sin(t)) };
   // The cape lags behind the body's sway.
   bones.cape = { rotate: valueKeys((t) => 4 * sin(t - 0.125)) };
-  return { name: "walk", duration: DURATION, bones: sortedBones(bones) };
+  return { name: "walk", duration: DURATION, bones: sortedBones(bones), events: footsteps(DURATION) };
 }
 
 /** Bone timelines in BTreeMap order, so a Rust round trip writes the same file. */
+/** A "step" event each time a foot lands: the right at the start, the left halfway. */
+function footsteps(duration) {
+  return [
+    { time: 0, name: "step", string: "right" },
+    { time: round3(duration / 2), name: "step", string: "left" },
+  ];
+}
+
 function sortedBones(bones) {
   const sorted = {};
   for (const k of Object.keys(bones).sort()) sorted[k] = bones[k];
@@ -715,7 +723,7 @@ function run() {
   bones.torso = { rotate: values((u) => 5 * sin(u)) };
   bones.head = { rotate: values((u) => -6 * sin(u)) };
   bones.cape = { rotate: values((u) => 8 * sin(u - 0.125)) };
-  return { name: "run", duration: RUN_DURATION, bones: sortedBones(bones) };
+  return { name: "run", duration: RUN_DURATION, bones: sortedBones(bones), events: footsteps(RUN_DURATION) };
 }
 
 const smoothstep = (x) => x * x * (3 - 2 * x);
@@ -796,6 +804,7 @@ function main() {
     slots: DRAW_ORDER.map((name) => ({ name, bone: name, attachment: name })),
     skins: [{ name: "default", attachments }],
     images: DRAW_ORDER.map((name) => ({ name })),
+    events: [{ name: "step" }],
     animations: [walk(), run(), wave()],
     // Speed 0 walks, speed 1 runs; in between, the two blend in normalised time.
     blendSpaces: [
