@@ -9,7 +9,7 @@ mod query;
 
 pub use affine::{sin_cos_degrees, Affine};
 pub use geometry::region_corners;
-pub use query::{pick_bone, pick_slot, pose_bounds};
+pub use query::{content_bounds, pick_bone, pick_slot, pose_bounds};
 
 use gelenk_anim::{LocalPose, Mixer, PlayOptions, Source};
 use gelenk_model::{Document, Inherit};

@@ -67,3 +67,24 @@ pub fn pose_bounds(doc: &Document, instance: &Instance) -> Option<[f32; 4]> {
     }
     (b[0] <= b[2]).then_some(b)
 }
+
+/// Samples per animation when measuring how far the animations reach.
+const BOUNDS_SAMPLES: usize = 24;
+
+/// The box around the setup pose and every animation played alone (sampled through its
+/// duration): a stable frame that keeps the whole performance in view.
+pub fn content_bounds(doc: &Document) -> Option<[f32; 4]> {
+    let mut instance = Instance::new(doc);
+    let mut union = pose_bounds(doc, &instance);
+    for animation in &doc.animations {
+        instance.set_animation(doc, Some(&animation.name), false);
+        for k in 0..=BOUNDS_SAMPLES {
+            instance.set_time(animation.duration * k as f32 / BOUNDS_SAMPLES as f32);
+            instance.update(doc);
+            if let Some(b) = pose_bounds(doc, &instance) {
+                union = Some(union.map_or(b, |u| [u[0].min(b[0]), u[1].min(b[1]), u[2].max(b[2]), u[3].max(b[3])]));
+            }
+        }
+    }
+    union
+}

@@ -1,7 +1,7 @@
 //! The editor's queries on the demo character: what is under a point, how big the pose is.
 
 use gelenk_model::Document;
-use gelenk_pose::{pick_bone, pick_slot, pose_bounds, Instance};
+use gelenk_pose::{content_bounds, pick_bone, pick_slot, pose_bounds, Instance};
 
 fn demo() -> (Document, Instance) {
     let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/demo/hero.gelenk")).unwrap();
@@ -44,6 +44,8 @@ fn pose_bounds_follow_the_animation() {
     instance.update(&doc);
     let waving = pose_bounds(&doc, &instance).unwrap();
     assert!(waving[3] > setup[3] + 20.0, "the raised hand lifts the top of the bounds: {waving:?} vs {setup:?}");
+    let content = content_bounds(&doc).unwrap();
+    assert!(content[3] >= waving[3] - 1.0 && content[0] <= setup[0] && content[2] >= setup[2], "{content:?}");
 }
 
 /// The setup bounds computed from the region corners directly.

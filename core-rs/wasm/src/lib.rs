@@ -8,7 +8,7 @@ mod canvas;
 
 use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source};
 use gelenk_model::Document;
-use gelenk_pose::{find_source, pick_bone, pick_slot, pose_bounds, Instance, WORLD_STRIDE};
+use gelenk_pose::{content_bounds, find_source, pick_bone, pick_slot, pose_bounds, Instance, WORLD_STRIDE};
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
@@ -79,6 +79,13 @@ impl Project {
     #[wasm_bindgen(js_name = animationDuration)]
     pub fn animation_duration(&self, name: &str) -> Option<f32> {
         self.doc.animation(name).map(|a| a.duration)
+    }
+
+    /// `[minX, minY, maxX, maxY]` around the setup pose and every animation, in world
+    /// units: the frame players fit so that nothing leaves the view.
+    #[wasm_bindgen(js_name = contentBounds)]
+    pub fn content_bounds(&self) -> Vec<f32> {
+        content_bounds(&self.doc).map_or_else(|| self.setup_bounds(), |b| b.to_vec())
     }
 
     /// `[minX, minY, maxX, maxY]` of the setup pose in world units.

@@ -1,6 +1,7 @@
-// The editor shell: for now a viewport that plays the demo project. Later issues add
-// the panels, tools and timeline around it.
+// The editor shell: for now a viewport that plays the demo project and the mixer preview
+// panel beside it. Later issues add the editing panels, tools and timeline around it.
 import { Player } from "@gelenk/player";
+import { createPreviewPanel, modeLabel } from "./preview-panel.js";
 
 const DEMO_URL = "demo/hero.gelenk";
 
@@ -8,12 +9,18 @@ const status = document.getElementById("status") as HTMLElement;
 const projectName = document.getElementById("project-name") as HTMLElement;
 const playToggle = document.getElementById("play-toggle") as HTMLButtonElement;
 const viewport = document.getElementById("viewport") as HTMLCanvasElement;
+const previewPanel = document.getElementById("preview-panel") as HTMLElement;
 
 async function start(): Promise<void> {
   const player = await Player.create(viewport, { src: DEMO_URL, background: "#2b2f37", padding: 32 });
   window.gelenk = { player };
   projectName.textContent = player.project.name;
-  status.textContent = `${player.backend} · ${player.project.boneNames().length} bones · playing "${player.project.animationNames()[0] ?? "setup pose"}"`;
+  const summary = `${player.backend} · ${player.project.boneNames().length} bones`;
+  createPreviewPanel(previewPanel, player.character, player.project, {
+    onChange: (mixer) => {
+      status.textContent = `${summary} · preview: ${modeLabel(mixer.mode)}`;
+    },
+  });
   let playing = true;
   const toggle = () => {
     playing = !playing;

@@ -16,7 +16,7 @@ export interface PlayerOptions {
   speed?: number;
   /** "transparent" (default), "#rgb" or "#rrggbb". */
   background?: string;
-  /** CSS pixels kept free around the character; default 16. */
+  /** CSS pixels kept free around the character (its setup pose and every animation); default 16. */
   padding?: number;
   /** Force a wasm build ("webgpu" or "webgl"); default: WebGPU when available. */
   flavor?: Flavor;
@@ -40,6 +40,8 @@ export class Player {
   private readonly resizeObserver: ResizeObserver;
   private view = { centerX: 0, centerY: 0, pixelsPerUnit: 1 };
   private disposed = false;
+  /** The setup pose and every animation fit inside this box (world units). */
+  private readonly contentBounds: Float32Array;
 
   private constructor(
     readonly canvas: HTMLCanvasElement,
@@ -51,6 +53,7 @@ export class Player {
     private readonly clear: [number, number, number, number],
   ) {
     this.playing = options.autoplay;
+    this.contentBounds = project.contentBounds();
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(canvas);
     this.resize();
@@ -132,7 +135,7 @@ export class Player {
   private resize(): void {
     sizeToElement(this.canvas);
     this.renderer.resize(this.canvas.width, this.canvas.height);
-    const [minX, minY, maxX, maxY] = this.project.setupBounds();
+    const [minX, minY, maxX, maxY] = this.contentBounds;
     const dpr = window.devicePixelRatio || 1;
     const pad = this.options.padding * dpr;
     const fit = Math.min(
