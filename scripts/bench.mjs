@@ -1,9 +1,22 @@
 // `npm run bench`: prints a table of the figures the issues track. Timings are medians
 // of several runs on a shared, noisy machine: compare ratios within one run.
-import { readFileSync, statSync } from "node:fs";
+import { spawnSync } from "node:child_process";
+import { readFileSync, rmSync, statSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { gzipSync } from "node:zlib";
-import { buildTypeScript, buildWasm, ensureNpm, ensureRustTools, flavors, root } from "./lib.mjs";
+import {
+  buildTypeScript,
+  buildWasm,
+  cargoTarget,
+  coreRs,
+  ensureNpm,
+  ensureRustTools,
+  flavors,
+  root,
+  run,
+  step,
+} from "./lib.mjs";
 
 // Always rebuild (incremental, seconds when nothing changed) so figures match the source.
 ensureRustTools();
@@ -11,6 +24,23 @@ ensureNpm();
 buildWasm();
 buildTypeScript();
 const wasmDir = join(root, "web", "core", "dist", "wasm");
+
+// The native benchmark (core-rs/bench), built for speed: the workspace's `release`
+// profile optimises for size (it is the wasm build's), `release-native` for speed.
+const profile = /^\[profile\.release-native\]/m.test(readFileSync(join(coreRs, "Cargo.toml"), "utf8"))
+  ? "release-native"
+  : "release";
+step(`building the native benchmark (cargo build --profile ${profile} -p gelenk-bench)`);
+run("cargo", ["build", "--profile", profile, "-p", "gelenk-bench"], { cwd: coreRs });
+const benchBin = join(cargoTarget, profile, "gelenk-bench");
+
+/** Runs the native benchmark binary; returns its stdout. */
+function native(args) {
+  const result = spawnSync(benchBin, args, { encoding: "utf8", stdio: ["ignore", "pipe", "inherit"] });
+  if (result.error) throw new Error(`${benchBin}: ${result.error.message}`);
+  if (result.status !== 0) throw new Error(`\`gelenk-bench ${args.join(" ")}\` exited with ${result.status}`);
+  return result.stdout;
+}
 
 const rows = [];
 const kb = (bytes) => `${(bytes / 1024).toFixed(1)} KB`;
@@ -26,6 +56,7 @@ for (const flavor of flavors) {
   }
 }
 
+const RUNS = 7;
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 const { loadCoreNode } = await import("../web/core/dist/node.js");
 const core = loadCoreNode();
@@ -34,7 +65,7 @@ const character = new core.wasm.Character(project);
 character.setAnimation("walk", true);
 const updates = 5000;
 const runs = [];
-for (let run = 0; run < 7; run++) {
+for (let run = 0; run < RUNS; run++) {
   const start = performance.now();
   for (let i = 0; i < updates; i++) {
     character.advance(1 / 60);
@@ -45,13 +76,114 @@ for (let run = 0; run < 7; run++) {
 rows.push([
   `pose update, demo (${project.boneNames().length} bones), wasm in Node`,
   `${median(runs).toFixed(2)} µs`,
-  "median of 7",
+  `median of ${RUNS}`,
 ]);
+character.free();
+project.free();
+
+// The production-rig scenario (core-rs/bench/src/lib.rs): N instances of one document,
+// layer 0 crossfading walk ↔ run, layer 1 "wave" masked to one arm. Natively first; its
+// JSON carries the scenario's constants so the wasm run below replays it exactly.
+step("timing the production-rig scenario natively (gelenk-bench)");
+const report = JSON.parse(native([]));
+const scenario = report.scenario;
+const rigPath = join(tmpdir(), `gelenk-bench-rig-${process.pid}.gelenk`);
+native(["--write-rig", rigPath]);
+const rigBytes = readFileSync(rigPath);
+rmSync(rigPath, { force: true });
+
+/** The scenario through the wasm API, as a page would drive it (events taken when any). */
+function wasmScenario(rig, instances) {
+  const actors = [];
+  for (let i = 0; i < instances; i++) {
+    const c = new core.wasm.Character(rig);
+    c.setLayer(0, scenario.layer0[0], true, 0, 1);
+    c.setLayer(1, scenario.layer1, true, 0, 1);
+    c.setLayerMask(1, [scenario.mask], true);
+    c.advance(((i * 37) % scenario.staggerFrames) * scenario.dt);
+    if (c.eventCount() > 0) c.takeEvents();
+    c.update();
+    actors.push({ c, frame: (i * 7) % scenario.switchFrames, running: false });
+  }
+  const [walk, runName] = scenario.layer0;
+  return {
+    run(frames) {
+      for (let f = 0; f < frames; f++) {
+        for (const a of actors) {
+          a.frame++;
+          if (a.frame >= scenario.switchFrames) {
+            a.frame = 0;
+            a.running = !a.running;
+            a.c.setLayer(0, a.running ? runName : walk, true, scenario.mix, 1);
+          }
+          a.c.advance(scenario.dt);
+          if (a.c.eventCount() > 0) a.c.takeEvents();
+          a.c.update();
+        }
+      }
+    },
+    free() {
+      for (const a of actors) a.c.free();
+    },
+  };
+}
+
+/** Median µs per instance-frame, each run about 100 ms (as gelenk-bench times it). */
+function timeWasm(rig, instances) {
+  const s = wasmScenario(rig, instances);
+  s.run(10);
+  let frames = 1;
+  let elapsed = 0;
+  for (;;) {
+    const start = performance.now();
+    s.run(frames);
+    elapsed = performance.now() - start;
+    if (elapsed >= 12.5 || frames >= 1 << 20) break;
+    frames *= 2;
+  }
+  frames = Math.max(1, Math.round((100 / Math.max(elapsed, 1e-6)) * frames));
+  const perRun = [];
+  for (let r = 0; r < RUNS; r++) {
+    const start = performance.now();
+    s.run(frames);
+    perRun.push(((performance.now() - start) * 1000) / (instances * frames));
+  }
+  s.free();
+  return median(perRun);
+}
+
+step("timing the production-rig scenario in wasm (Node)");
+const rig = core.wasm.Project.load(rigBytes);
+const wasmResults = report.results.map((r) => ({ instances: r.instances, us: timeWasm(rig, r.instances) }));
+rig.free();
+
+const { bones, slots } = report.rig;
+const label = (where, n) =>
+  `mixer + pose, production rig (${bones} bones, 2 layers, crossfade), ${where}, ${n} instance${n === 1 ? "" : "s"}`;
+const note = `per instance-frame, median of ${RUNS}`;
+const us = (v) => `${v.toFixed(2)} µs`;
+for (const r of report.results) rows.push([label("native", r.instances), us(r.usPerInstanceFrame), note]);
+for (const r of wasmResults) rows.push([label("wasm in Node", r.instances), us(r.us), note]);
+const at100 = (list, key) => list.find((r) => r.instances === 100)?.[key];
+const nativeAt100 = at100(report.results, "usPerInstanceFrame");
+const wasmAt100 = at100(wasmResults, "us");
+if (nativeAt100 && wasmAt100) {
+  rows.push(["wasm/native ratio, production rig, 100 instances", `${(wasmAt100 / nativeAt100).toFixed(2)}×`, ""]);
+}
+const split = report.breakdown.find((b) => b.crossfade && b.waveLayer);
+if (split) {
+  rows.push([
+    `native split at ${split.instances} instances: advance / mixer apply / forward kinematics`,
+    `${split.advanceUs.toFixed(2)} / ${split.mixerApplyUs.toFixed(2)} / ${split.forwardKinematicsUs.toFixed(2)} µs`,
+    `best of ${RUNS}; ${slots} slots`,
+  ]);
+}
 
 const widths = [0, 1, 2].map((c) =>
   Math.max(...rows.map((r) => r[c].length), ["benchmark", "value", "note"][c].length),
 );
 const line = (cells) => `| ${cells.map((cell, c) => cell.padEnd(widths[c])).join(" | ")} |`;
+console.log();
 console.log(line(["benchmark", "value", "note"]));
 console.log(`|${widths.map((w) => "-".repeat(w + 2)).join("|")}|`);
 for (const row of rows) console.log(line(row));

@@ -3,7 +3,9 @@
 //! a breakdown of one frame at 100 instances. `gelenk-bench --write-rig PATH` writes the
 //! packed rig instead, so `scripts/bench.mjs` can time the identical rig in wasm.
 
-use gelenk_bench::{production_document, production_rig_file, Layers, Scenario, DT, MIX, STAGGER_FRAMES, SWITCH_FRAMES};
+use gelenk_bench::{
+    production_document, production_rig_file, Layers, Scenario, DT, MIX, STAGGER_FRAMES, SWITCH_FRAMES,
+};
 use serde_json::{json, Value};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
@@ -55,12 +57,13 @@ fn measure(doc: &gelenk_model::Document, instances: usize) -> Result<Value, Stri
     }))
 }
 
-/// Median µs per instance-frame of each phase of a frame, timed separately.
+/// µs per instance-frame of each phase of a frame, timed separately, best of the runs
+/// (load on a shared machine only ever adds time, so the minimum is the steadiest figure).
 fn breakdown(doc: &gelenk_model::Document, instances: usize, layers: Layers) -> Result<Value, String> {
     let mut scenario = Scenario::with_layers(doc, instances, layers)?;
-    let frames = calibrate(&mut scenario) / 2;
+    let frames = (calibrate(&mut scenario) / 2).max(1);
     let per = |d: Duration| d.as_secs_f64() * 1e6 / (instances * frames) as f64;
-    let (mut advance, mut apply, mut update) = (Vec::new(), Vec::new(), Vec::new());
+    let mut best = [f64::MAX; 4];
     for _ in 0..RUNS {
         let (mut a, mut m, mut u) = (Duration::ZERO, Duration::ZERO, Duration::ZERO);
         for _ in 0..frames {
@@ -73,19 +76,21 @@ fn breakdown(doc: &gelenk_model::Document, instances: usize, layers: Layers) -> 
             let t3 = Instant::now();
             (a, m, u) = (a + (t1 - t0), m + (t2 - t1), u + (t3 - t2));
         }
-        advance.push(per(a));
-        apply.push(per(m));
-        update.push(per(u));
+        let run = [per(a), per(m), per(u), (per(u) - per(m)).max(0.0)];
+        for (b, r) in best.iter_mut().zip(run) {
+            *b = b.min(r);
+        }
     }
-    let (advance, apply, update) = (median(&mut advance), median(&mut apply), median(&mut update));
+    let [advance, apply, update, fk] = best;
     Ok(json!({
         "instances": instances,
+        "statistic": "best of runs",
         "crossfade": layers.crossfade,
         "waveLayer": layers.wave,
         "advanceUs": advance,
         "updateUs": update,
         "mixerApplyUs": apply,
-        "forwardKinematicsUs": (update - apply).max(0.0),
+        "forwardKinematicsUs": fk,
         "frameUs": advance + update,
     }))
 }

@@ -78,7 +78,16 @@ struct Skeleton {
 impl Skeleton {
     /// Adds a bone at (x, y) in its parent's space, rotated `rotation` degrees.
     #[allow(clippy::too_many_arguments)]
-    fn bone(&mut self, name: &str, parent: Option<&str>, length: f32, x: f32, y: f32, rotation: f32, depth: Option<f32>) {
+    fn bone(
+        &mut self,
+        name: &str,
+        parent: Option<&str>,
+        length: f32,
+        x: f32,
+        y: f32,
+        rotation: f32,
+        depth: Option<f32>,
+    ) {
         let bone = FileBone {
             name: name.to_owned(),
             parent: parent.map(str::to_owned),
@@ -109,12 +118,14 @@ impl Skeleton {
         bend: f32,
         depth: f32,
     ) {
-        let mut previous = parent.to_owned();
+        let (mut previous, mut previous_length) = (parent.to_owned(), 0.0);
         for i in 1..=count {
             let name = format!("{prefix}{i}");
-            let (x, y, r) = if i == 1 { (at.0, at.1, rotation) } else { (length, 0.0, bend) };
-            self.bone(&name, Some(&previous), length * (1.0 - 0.06 * i as f32), x, y, r, Some(depth));
-            previous = name;
+            // Links shorten towards the tip; each starts at the end of the one before.
+            let link = length * (1.0 - 0.06 * i as f32);
+            let (x, y, r) = if i == 1 { (at.0, at.1, rotation) } else { (previous_length, 0.0, bend) };
+            self.bone(&name, Some(&previous), link, x, y, r, Some(depth));
+            (previous, previous_length) = (name, link);
         }
     }
 
@@ -125,17 +136,20 @@ impl Skeleton {
     }
 }
 
-/// One arm: shoulder, upper arm, forearm, hand and four two-joint fingers. `side` is +1
-/// for the left (near, drawn in front) arm and −1 for the right one.
+/// One arm: shoulder, upper arm, forearm, hand and four two-joint fingers (two of them
+/// drawn). `side` is "l" (`sign` +1, the near arm) or "r" (`sign` −1, the far arm).
 fn arm(s: &mut Skeleton, side: &str, sign: f32, depth: f32) {
     let n = |part: &str| format!("{part}_{side}");
     s.bone(&n("shoulder"), Some("chest"), 8.0, 16.0, 12.0 * sign, -90.0 * sign, None);
     s.bone(&n("upper_arm"), Some(&n("shoulder")), 34.0, 8.0, 0.0, -70.0 * sign, Some(depth));
     s.bone(&n("forearm"), Some(&n("upper_arm")), 30.0, 34.0, 0.0, 12.0 * sign, Some(depth + 0.1));
     s.bone(&n("hand"), Some(&n("forearm")), 12.0, 30.0, 0.0, 4.0 * sign, Some(depth + 0.2));
-    for (finger, y, rotation, shows) in
-        [("thumb", 4.0, 40.0, true), ("index", 3.0, 8.0, true), ("middle", 0.0, 0.0, false), ("pinky", -3.0, -10.0, false)]
-    {
+    for (finger, y, rotation, shows) in [
+        ("thumb", 4.0, 40.0, true),
+        ("index", 3.0, 8.0, true),
+        ("middle", 0.0, 0.0, false),
+        ("pinky", -3.0, -10.0, false),
+    ] {
         let first = n(&format!("{finger}1"));
         let depth = shows.then_some(depth + 0.3);
         s.bone(&first, Some(&n("hand")), 5.0, if finger == "thumb" { 4.0 } else { 11.0 }, y, rotation, depth);
@@ -300,7 +314,11 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
             let keys = color
                 .iter()
                 .enumerate()
-                .map(|(k, c)| FileColorKey { time: k as f32 * duration / 3.0, color: (*c).to_owned(), curve: curve(rng) })
+                .map(|(k, c)| FileColorKey {
+                    time: k as f32 * duration / 3.0,
+                    color: (*c).to_owned(),
+                    curve: curve(rng),
+                })
                 .collect();
             slot_timelines.insert(slot.name.clone(), FileSlotTimelines { color: keys, ..FileSlotTimelines::default() });
         }
