@@ -54,13 +54,31 @@ impl LocalPose {
         self.draw_order.clone_from(&other.draw_order);
     }
 
-    /// Moves towards `other` by `x` (0: unchanged, 1: `other`) for the bones and slots in
-    /// `mask`; attachments and draw order switch at the halfway point.
-    pub fn mix_towards(&mut self, other: &LocalPose, x: f32, mask: Mask<'_>, slot_bones: impl Fn(usize) -> usize) {
-        for (i, (a, b)) in self.bones.iter_mut().zip(&other.bones).enumerate() {
-            if mask.has(i) {
-                *a = lerp_transform(a, b, x);
+    /// Moves towards `other` by `x` (0: unchanged, 1: `other`) for the bones in `mask`,
+    /// and, when `slots` says that slot state may differ, for their slots (attachments and
+    /// draw order switch at the halfway point).
+    pub fn mix_towards(
+        &mut self,
+        other: &LocalPose,
+        x: f32,
+        mask: Mask<'_>,
+        slots: bool,
+        slot_bones: impl Fn(usize) -> usize,
+    ) {
+        match mask.0 {
+            None => {
+                for (a, b) in self.bones.iter_mut().zip(&other.bones) {
+                    *a = lerp_transform(a, b, x);
+                }
             }
+            Some(m) => {
+                for ((a, b), _) in self.bones.iter_mut().zip(&other.bones).zip(m).filter(|(_, &on)| on) {
+                    *a = lerp_transform(a, b, x);
+                }
+            }
+        }
+        if !slots {
+            return;
         }
         for (i, (a, b)) in self.slots.iter_mut().zip(&other.slots).enumerate() {
             if mask.has(slot_bones(i)) {

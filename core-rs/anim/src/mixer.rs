@@ -78,6 +78,10 @@ struct Scratch {
     point: LocalPose,
     base: LocalPose,
     weights: Vec<f32>,
+    /// The setup pose, copied at the start of every frame.
+    setup: LocalPose,
+    /// Per animation: whether it keys slots or draw order (if not, mixing skips slots).
+    keys_slots: Vec<bool>,
 }
 
 /// Upper bound on event occurrences reported for one frame, so a huge time step on a
@@ -104,8 +108,10 @@ impl Mixer {
                 result: pose.clone(),
                 from: pose.clone(),
                 point: pose.clone(),
-                base: pose,
+                base: pose.clone(),
+                setup: pose,
                 weights: vec![0.0; max_points],
+                keys_slots: doc.animations.iter().map(|a| !a.slots.is_empty() || !a.draw_order.is_empty()).collect(),
             },
         }
     }
@@ -198,7 +204,8 @@ impl Mixer {
         }
     }
 
-    /// Events fired by the last calls to [`Mixer::advance`] since [`Mixer::clear_events`].
+    /// Events fired by the last call to [`Mixer::advance`] (each call starts a new list,
+    /// so events never pile up when nobody reads them).
     pub fn events(&self) -> &[MixerEvent] {
         &self.events
     }
@@ -210,6 +217,7 @@ impl Mixer {
     /// Moves every layer forward by `dt` seconds: fires events and completions that
     /// playback crosses, starts queued entries, and advances crossfades.
     pub fn advance(&mut self, doc: &Document, dt: f32) {
+        self.events.clear();
         let dt = if dt.is_finite() { dt } else { 0.0 };
         for (index, layer) in self.layers.iter_mut().enumerate() {
             if layer.from.is_some() {
@@ -242,7 +250,8 @@ impl Mixer {
 
     /// Writes the mixed pose into `pose`, starting from the setup pose.
     pub fn apply(&mut self, doc: &Document, pose: &mut LocalPose) {
-        pose.reset(doc);
+        let s = &mut self.scratch;
+        pose.copy_from(&s.setup);
         let slot_bone = |slot: usize| doc.slots.get(slot).map_or(0, |s| s.bone);
         for layer in &self.layers {
             let Some(current) = &layer.current else {
@@ -252,29 +261,63 @@ impl Mixer {
                 continue;
             }
             let mask = Mask(layer.mask.as_deref());
-            let s = &mut self.scratch;
+            let from = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0);
+            let touches_slots = |e: &Entry| match e.source {
+                Source::Animation(i) => s.keys_slots.get(i).copied().unwrap_or(false),
+                Source::BlendSpace(b) => doc.blend_spaces.get(b).is_some_and(|space| {
+                    space.points.iter().any(|p| s.keys_slots.get(p.animation).copied().unwrap_or(false))
+                }),
+            };
+            let slots = touches_slots(current) || from.is_some_and(touches_slots);
+            // At m = 0 the layer shows the old animation, at m = 1 the new one.
+            let m = (layer.mix_elapsed / layer.mix_duration.max(f32::MIN_POSITIVE)).clamp(0.0, 1.0);
+            let plain = |e: &Entry| matches!(e.source, Source::Animation(_));
+            if !layer.additive && layer.weight >= 1.0 && plain(current) && from.is_none_or(plain) {
+                // A full-weight layer of plain animations replaces keyed values (in its
+                // mask) outright: write straight into the pose, no copies.
+                match from {
+                    None => apply_entry(doc, current, pose, mask),
+                    Some(from) => {
+                        s.result.copy_from(pose);
+                        apply_entry(doc, current, &mut s.result, mask);
+                        apply_entry(doc, from, pose, mask);
+                        pose.mix_towards(&s.result, m, mask, slots, slot_bone);
+                    }
+                }
+                continue;
+            }
             if layer.additive {
-                s.base.reset(doc);
+                s.base.copy_from(&s.setup);
             } else {
                 s.base.copy_from(pose);
             }
             s.result.copy_from(&s.base);
-            let frame = Frame { doc, mask, parameters: &self.parameters, base: &s.base };
+            let frame = Frame { doc, mask, parameters: &self.parameters, base: &s.base, slots };
             frame.evaluate(current, &mut s.result, &mut s.point, &mut s.weights);
-            if let Some(from) = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0) {
+            if let Some(from) = from {
                 s.from.copy_from(&s.base);
                 frame.evaluate(from, &mut s.from, &mut s.point, &mut s.weights);
-                let m = (layer.mix_elapsed / layer.mix_duration).clamp(0.0, 1.0);
-                // At m = 0 the layer shows the old animation, at m = 1 the new one.
-                s.result.mix_towards(&s.from, 1.0 - m, mask, slot_bone);
+                s.result.mix_towards(&s.from, 1.0 - m, mask, slots, slot_bone);
             }
             if layer.additive {
                 add_difference(doc, pose, &s.result, layer.weight, mask);
             } else {
-                pose.mix_towards(&s.result, layer.weight.min(1.0), mask, slot_bone);
+                pose.mix_towards(&s.result, layer.weight.min(1.0), mask, slots, slot_bone);
             }
         }
     }
+}
+
+/// Poses `target` with an animation entry at its current time (keyed values replace
+/// what `target` holds, in the mask).
+fn apply_entry(doc: &Document, entry: &Entry, target: &mut LocalPose, mask: Mask<'_>) {
+    let Source::Animation(i) = entry.source else {
+        return;
+    };
+    let (Some(anim), Some((start, end))) = (doc.animations.get(i), range(doc, i, &entry.options)) else {
+        return;
+    };
+    apply_animation(doc, anim, animation_time(start, end, entry.time, entry.options.looping), target, mask);
 }
 
 /// The length of one play-through: the animation's range in seconds, or one cycle for a
@@ -390,6 +433,8 @@ struct Frame<'a> {
     parameters: &'a [f32],
     /// The pose the layer starts from (below it, or the setup pose when additive).
     base: &'a LocalPose,
+    /// Whether the layer's animations key slots (else mixing skips them).
+    slots: bool,
 }
 
 impl Frame<'_> {
@@ -398,13 +443,7 @@ impl Frame<'_> {
     fn evaluate(&self, entry: &Entry, target: &mut LocalPose, point: &mut LocalPose, weights: &mut [f32]) {
         let doc = self.doc;
         match entry.source {
-            Source::Animation(i) => {
-                let (Some(anim), Some((start, end))) = (doc.animations.get(i), range(doc, i, &entry.options)) else {
-                    return;
-                };
-                let t = animation_time(start, end, entry.time, entry.options.looping);
-                apply_animation(doc, anim, t, target, self.mask);
-            }
+            Source::Animation(_) => apply_entry(doc, entry, target, self.mask),
             Source::BlendSpace(space) => {
                 let Some(space) = doc.blend_spaces.get(space) else {
                     return;
@@ -423,7 +462,7 @@ impl Frame<'_> {
                     point.copy_from(self.base);
                     apply_animation(doc, anim, cycle * anim.duration, point, self.mask);
                     total += w;
-                    target.mix_towards(point, w / total, self.mask, slot_bone);
+                    target.mix_towards(point, w / total, self.mask, self.slots, slot_bone);
                 }
             }
         }

@@ -9,14 +9,28 @@ pub fn lerp(a: f32, b: f32, x: f32) -> f32 {
     a + (b - a) * x
 }
 
-/// Wraps an angle difference in degrees into [-180, 180).
+/// Wraps an angle difference in degrees into [-180, 180].
 pub fn wrap_degrees(delta: f32) -> f32 {
-    (delta + 180.0).rem_euclid(360.0) - 180.0
+    delta - 360.0 * round(delta / 360.0)
+}
+
+/// Rounds to the nearest whole number through an integer conversion, which compiles to
+/// one instruction where `f32::round` is a library call (x86-64 baseline, wasm).
+pub fn round(x: f32) -> f32 {
+    if x.abs() < 1e9 {
+        (x + 0.5f32.copysign(x)) as i32 as f32
+    } else {
+        x.round()
+    }
 }
 
 /// Rotation from `a` towards `b` along the shorter arc.
 pub fn lerp_angle(a: f32, b: f32, x: f32) -> f32 {
-    a + wrap_degrees(b - a) * x
+    if a == b {
+        a
+    } else {
+        a + wrap_degrees(b - a) * x
+    }
 }
 
 /// Values that keys hold and that interpolate component by component.
@@ -93,12 +107,8 @@ mod tests {
             Just(Curve::Linear),
             Just(Curve::Stepped),
             Just(Curve::Smoothstep),
-            (0.0f32..=1.0, -2.0f32..3.0, 0.0f32..=1.0, -2.0f32..3.0).prop_map(|(x1, y1, x2, y2)| Curve::Bezier {
-                x1,
-                y1,
-                x2,
-                y2
-            }),
+            (0.0f32..=1.0, -2.0f32..3.0, 0.0f32..=1.0, -2.0f32..3.0)
+                .prop_map(|(x1, y1, x2, y2)| Curve::bezier(x1, y1, x2, y2)),
         ]
     }
 

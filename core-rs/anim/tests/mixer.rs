@@ -133,11 +133,13 @@ proptest! {
         let doc = doc();
         let mut mixer = playing(&doc, SWING, true);
         let mut elapsed = 0.0f32;
+        let mut fired = Vec::new();
         for dt in &steps {
             mixer.advance(&doc, *dt);
+            fired.extend_from_slice(mixer.events());
             elapsed += dt;
         }
-        let count = |key: usize| mixer.events().iter().filter(|e| matches!(e, MixerEvent::Event { key: k, .. } if *k == key)).count() as f32;
+        let count = |key: usize| fired.iter().filter(|e| matches!(e, MixerEvent::Event { key: k, .. } if *k == key)).count() as f32;
         // Keys sorted by time: 0 at t = 0, 1 at 0.25, 2 at 0.5 of each 1 s loop ([start, end) crossings).
         let expected = |offset: f32| (elapsed - offset).max(0.0).ceil();
         // Float sums of the steps may sit within rounding of a boundary: allow that one.
@@ -145,7 +147,7 @@ proptest! {
             let near = ((elapsed - offset).fract()).min(1.0 - (elapsed - offset).fract()) < 1e-4;
             prop_assert!(near || count(key) == expected(offset), "key {key}: {} vs {}", count(key), expected(offset));
         }
-        let completes = mixer.events().iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count() as f32;
+        let completes = fired.iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count() as f32;
         prop_assert!(elapsed.fract() < 1e-4 || elapsed.fract() > 1.0 - 1e-4 || completes == elapsed.floor());
     }
 }

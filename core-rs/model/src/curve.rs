@@ -8,16 +8,20 @@ pub enum Curve {
     /// Ease in and out, `3x² − 2x³`: zero slope at both keys (the design thesis's
     /// ease-in-out with its erratum fixed).
     Smoothstep,
-    /// CSS-style cubic Bézier from (0, 0) to (1, 1) through (x1, y1) and (x2, y2), with
-    /// x1, x2 in [0, 1] so that time runs forwards.
-    Bezier { x1: f32, y1: f32, x2: f32, y2: f32 },
+    /// A CSS-style cubic Bézier (see [`Bezier`]).
+    Bezier(Bezier),
 }
 
 impl Curve {
+    /// The CSS-style cubic Bézier through (x1, y1) and (x2, y2); x1, x2 in [0, 1].
+    pub fn bezier(x1: f32, y1: f32, x2: f32, y2: f32) -> Self {
+        Curve::Bezier(Bezier::new(x1, y1, x2, y2))
+    }
+
     /// Eases `x` in [0, 1] (the fraction of time between two keys) into the fraction of
     /// the value change.
     pub fn ease(&self, x: f32) -> f32 {
-        match *self {
+        match self {
             Curve::Linear => x,
             Curve::Stepped => {
                 if x >= 1.0 {
@@ -27,63 +31,98 @@ impl Curve {
                 }
             }
             Curve::Smoothstep => x * x * (3.0 - 2.0 * x),
-            Curve::Bezier { x1, y1, x2, y2 } => bezier_y_at_x(x1, y1, x2, y2, x),
+            Curve::Bezier(b) => b.ease(x),
         }
     }
 }
 
-/// One coordinate of the cubic Bézier with end points 0 and 1 at parameter `s`.
-fn cubic(p1: f32, p2: f32, s: f32) -> f32 {
-    let u = 1.0 - s;
-    3.0 * u * u * s * p1 + 3.0 * u * s * s * p2 + s * s * s
+/// p(s) = ((a·s + b)·s + c)·s: one coordinate of a cubic Bézier from 0 to 1, in the
+/// polynomial form that is cheapest to evaluate every frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Cubic {
+    a: f32,
+    b: f32,
+    c: f32,
 }
 
-fn cubic_slope(p1: f32, p2: f32, s: f32) -> f32 {
-    let u = 1.0 - s;
-    3.0 * u * u * p1 + 6.0 * u * s * (p2 - p1) + 3.0 * s * s * (1.0 - p2)
-}
-
-fn bezier_y_at_x(x1: f32, y1: f32, x2: f32, y2: f32, x: f32) -> f32 {
-    cubic(y1, y2, bezier_parameter(x1, x2, x))
-}
-
-/// The curve parameter s where the Bézier's time coordinate x(s) equals `x` (Newton's
-/// method, bisection where the slope is flat). x(s) is monotone because x1, x2 lie in
-/// [0, 1]; the result is within 1e-6 in x, far inside the 1e-4 the format promises.
-pub fn bezier_parameter(x1: f32, x2: f32, x: f32) -> f32 {
-    if x <= 0.0 {
-        return 0.0;
+impl Cubic {
+    fn new(p1: f32, p2: f32) -> Self {
+        let c = 3.0 * p1;
+        let b = 3.0 * (p2 - p1) - c;
+        Self { a: 1.0 - c - b, b, c }
     }
-    if x >= 1.0 {
-        return 1.0;
+
+    fn at(&self, s: f32) -> f32 {
+        ((self.a * s + self.b) * s + self.c) * s
     }
-    let mut s = x;
-    for _ in 0..6 {
-        let error = cubic(x1, x2, s) - x;
-        if error.abs() < 1e-6 {
-            return s;
+
+    fn slope(&self, s: f32) -> f32 {
+        (3.0 * self.a * s + 2.0 * self.b) * s + self.c
+    }
+}
+
+/// A CSS-style cubic Bézier from (0, 0) to (1, 1) through (x1, y1) and (x2, y2), with
+/// x1, x2 in [0, 1] so that time runs forwards (y may overshoot).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bezier {
+    x: Cubic,
+    y: Cubic,
+    control: [f32; 4],
+}
+
+impl Bezier {
+    pub fn new(x1: f32, y1: f32, x2: f32, y2: f32) -> Self {
+        Self { x: Cubic::new(x1, x2), y: Cubic::new(y1, y2), control: [x1, y1, x2, y2] }
+    }
+
+    /// `[x1, y1, x2, y2]`.
+    pub fn control_points(&self) -> [f32; 4] {
+        self.control
+    }
+
+    /// y at time fraction `x`.
+    pub fn ease(&self, x: f32) -> f32 {
+        self.y.at(self.parameter(x))
+    }
+
+    /// The curve parameter s where the time coordinate x(s) equals `x` (Newton's method,
+    /// bisection where the slope is flat). x(s) is monotone because x1, x2 lie in [0, 1];
+    /// the result is within 1e-6 in x, far inside the 1e-4 the format promises.
+    pub fn parameter(&self, x: f32) -> f32 {
+        if x <= 0.0 {
+            return 0.0;
         }
-        let slope = cubic_slope(x1, x2, s);
-        if slope.abs() < 1e-4 {
-            break;
+        if x >= 1.0 {
+            return 1.0;
         }
-        s = (s - error / slope).clamp(0.0, 1.0);
-    }
-    let (mut lo, mut hi) = (0.0f32, 1.0f32);
-    for _ in 0..24 {
-        let mid = 0.5 * (lo + hi);
-        if cubic(x1, x2, mid) < x {
-            lo = mid;
-        } else {
-            hi = mid;
+        let mut s = x;
+        for _ in 0..6 {
+            let error = self.x.at(s) - x;
+            if error.abs() < 1e-6 {
+                return s;
+            }
+            let slope = self.x.slope(s);
+            if slope.abs() < 1e-4 {
+                break;
+            }
+            s = (s - error / slope).clamp(0.0, 1.0);
         }
+        let (mut lo, mut hi) = (0.0f32, 1.0f32);
+        for _ in 0..24 {
+            let mid = 0.5 * (lo + hi);
+            if self.x.at(mid) < x {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
     }
-    0.5 * (lo + hi)
-}
 
-/// The Bézier's time coordinate at parameter `s` (for tests of the solver).
-pub fn bezier_time(x1: f32, x2: f32, s: f32) -> f32 {
-    cubic(x1, x2, s)
+    /// The time coordinate at parameter `s` (for tests of the solver).
+    pub fn time_at(&self, s: f32) -> f32 {
+        self.x.at(s)
+    }
 }
 
 #[cfg(test)]
@@ -97,16 +136,17 @@ mod tests {
             x1 in 0.0f32..=1.0, x2 in 0.0f32..=1.0, a in 0.0f32..=1.0, b in 0.0f32..=1.0,
         ) {
             let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
-            let (s_lo, s_hi) = (bezier_parameter(x1, x2, lo), bezier_parameter(x1, x2, hi));
+            let b = Bezier::new(x1, 0.0, x2, 1.0);
+            let (s_lo, s_hi) = (b.parameter(lo), b.parameter(hi));
             prop_assert!(s_lo <= s_hi + 1e-6, "s({lo}) = {s_lo} > s({hi}) = {s_hi}");
-            prop_assert!((bezier_time(x1, x2, s_lo) - lo).abs() < 1e-4);
-            prop_assert!((bezier_time(x1, x2, s_hi) - hi).abs() < 1e-4);
+            prop_assert!((b.time_at(s_lo) - lo).abs() < 1e-4);
+            prop_assert!((b.time_at(s_hi) - hi).abs() < 1e-4);
         }
     }
 
     #[test]
     fn every_curve_starts_at_0_and_ends_at_1() {
-        let curves = [Curve::Linear, Curve::Smoothstep, Curve::Bezier { x1: 0.42, y1: 0.0, x2: 0.58, y2: 1.0 }];
+        let curves = [Curve::Linear, Curve::Smoothstep, Curve::bezier(0.42, 0.0, 0.58, 1.0)];
         for c in curves {
             assert_eq!(c.ease(0.0), 0.0, "{c:?}");
             assert!((c.ease(1.0) - 1.0).abs() < 1e-6, "{c:?}");
@@ -123,9 +163,9 @@ mod tests {
     #[test]
     fn css_ease_matches_known_values() {
         // CSS `ease` = cubic-bezier(0.25, 0.1, 0.25, 1); at x = 0.5 it is ≈ 0.8024.
-        let ease = Curve::Bezier { x1: 0.25, y1: 0.1, x2: 0.25, y2: 1.0 };
+        let ease = Curve::bezier(0.25, 0.1, 0.25, 1.0);
         assert!((ease.ease(0.5) - 0.8024).abs() < 1e-3, "{}", ease.ease(0.5));
-        let linear = Curve::Bezier { x1: 0.3, y1: 0.3, x2: 0.7, y2: 0.7 };
+        let linear = Curve::bezier(0.3, 0.3, 0.7, 0.7);
         for i in 0..=20 {
             let x = i as f32 / 20.0;
             assert!((linear.ease(x) - x).abs() < 1e-4);

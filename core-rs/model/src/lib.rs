@@ -14,7 +14,7 @@ mod image_asset;
 mod validate;
 
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
-pub use curve::{bezier_parameter, bezier_time, Curve};
+pub use curve::{Bezier, Curve};
 pub use document::*;
 pub use error::LoadError;
 pub use file::Inherit;

@@ -306,7 +306,7 @@ impl<'a> Validator<'a> {
                     );
                     return Curve::Linear;
                 }
-                Curve::Bezier { x1, y1, x2, y2 }
+                Curve::bezier(x1, y1, x2, y2)
             }
         }
     }

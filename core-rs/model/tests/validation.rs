@@ -83,7 +83,7 @@ fn keys_out_of_order_are_sorted_and_curves_are_read() {
     .unwrap();
     let keys = &d.animations[0].bones[0].rotate;
     assert_eq!(keys.iter().map(|k| k.time).collect::<Vec<_>>(), [0.0, 1.0, 2.0]);
-    assert_eq!(keys[0].curve, Curve::Bezier { x1: 0.25, y1: 0.1, x2: 0.25, y2: 1.0 });
+    assert_eq!(keys[0].curve, Curve::bezier(0.25, 0.1, 0.25, 1.0));
     assert_eq!(keys[1].curve, Curve::Stepped);
     assert_eq!(keys[2].curve, Curve::Smoothstep);
     assert_eq!(d.animations[0].duration, 2.0, "duration defaults to the last key");

@@ -15,13 +15,16 @@ pub struct Affine {
 /// Sine and cosine of an angle in degrees, exact at multiples of 90° so that upright and
 /// axis-aligned bones get clean matrices (f32 `cos(π/2)` is not 0).
 pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
-    let d = degrees.rem_euclid(360.0);
-    match d {
-        0.0 => (0.0, 1.0),
-        90.0 => (1.0, 0.0),
-        180.0 => (0.0, -1.0),
-        270.0 => (-1.0, 0.0),
-        _ => d.to_radians().sin_cos(),
+    let quarters = degrees / 90.0;
+    let whole = gelenk_anim::sample::round(quarters);
+    if quarters != whole {
+        return degrees.to_radians().sin_cos();
+    }
+    match (whole as i64).rem_euclid(4) {
+        0 => (0.0, 1.0),
+        1 => (1.0, 0.0),
+        2 => (0.0, -1.0),
+        _ => (-1.0, 0.0),
     }
 }
 
