@@ -28,6 +28,21 @@ pub struct PlayOptions {
     pub mix: f32,
 }
 
+impl PlayOptions {
+    /// The options with non-finite numbers replaced by their defaults, so that a bad
+    /// value from a caller can never put NaN into a pose.
+    fn sanitized(self) -> Self {
+        let or = |v: f32, default: f32| if v.is_finite() { v } else { default };
+        Self {
+            looping: self.looping,
+            speed: or(self.speed, 1.0),
+            start: or(self.start, 0.0),
+            end: self.end.filter(|e| e.is_finite()),
+            mix: or(self.mix, 0.0).max(0.0),
+        }
+    }
+}
+
 impl Default for PlayOptions {
     fn default() -> Self {
         Self { looping: true, speed: 1.0, start: 0.0, end: None, mix: 0.0 }
@@ -130,6 +145,7 @@ impl Mixer {
     /// Plays `source` on `layer` now, crossfading from what it played over `options.mix`
     /// seconds. Clears the layer's queue.
     pub fn set(&mut self, layer: usize, source: Source, options: PlayOptions) {
+        let options = options.sanitized();
         let l = self.layer_mut(layer);
         l.queue.clear();
         let previous = l.current.take();
@@ -142,6 +158,8 @@ impl Mixer {
     /// Queues `source` after what the layer plays: after `delay` seconds of the current
     /// entry's time, or by default when its current play-through (loop) ends.
     pub fn add(&mut self, doc: &Document, layer: usize, source: Source, options: PlayOptions, delay: Option<f32>) {
+        let options = options.sanitized();
+        let delay = delay.filter(|d| d.is_finite());
         let l = self.layer_mut(layer);
         let Some(last) = l.queue.back().map(|q| &q.entry).or(l.current.as_ref()) else {
             self.set(layer, source, options);

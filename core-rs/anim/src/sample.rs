@@ -11,7 +11,11 @@ pub fn lerp(a: f32, b: f32, x: f32) -> f32 {
 
 /// Wraps an angle difference in degrees into [-180, 180].
 pub fn wrap_degrees(delta: f32) -> f32 {
-    delta - 360.0 * round(delta / 360.0)
+    if delta.abs() <= 180.0 {
+        delta
+    } else {
+        delta - 360.0 * round(delta / 360.0)
+    }
 }
 
 /// Rounds to the nearest whole number through an integer conversion, which compiles to

@@ -233,3 +233,22 @@ fn one_large_step_fires_every_crossing_it_spans() {
     assert_eq!([count(0), count(1), count(2)], [4, 4, 4]);
     assert_eq!(events.iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count(), 3);
 }
+
+#[test]
+fn bad_numbers_from_callers_never_reach_the_pose() {
+    let doc = doc();
+    let mut mixer = Mixer::new(&doc);
+    let nan = f32::NAN;
+    mixer.set(0, SWING, PlayOptions { speed: nan, mix: f32::INFINITY, start: nan, end: Some(nan), looping: true });
+    mixer.add(&doc, 0, RAISE, PlayOptions { speed: f32::NEG_INFINITY, ..PlayOptions::default() }, Some(nan));
+    mixer.set_weight(1, nan);
+    mixer.set_parameter(0, nan);
+    mixer.advance(&doc, nan);
+    mixer.advance(&doc, 0.3);
+    mixer.seek(0, f32::INFINITY);
+    let p = pose(&doc, &mut mixer);
+    assert!(p
+        .bones
+        .iter()
+        .all(|b| [b.x, b.y, b.rotation, b.scale_x, b.scale_y, b.shear_x, b.shear_y].iter().all(|v| v.is_finite())));
+}

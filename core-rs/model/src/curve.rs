@@ -68,11 +68,26 @@ pub struct Bezier {
     x: Cubic,
     y: Cubic,
     control: [f32; 4],
+    /// The parameter s at x = i / GUESSES, for i in 0..=GUESSES: a close first guess so
+    /// that the solve per frame usually takes one Newton step or none.
+    guesses: [f32; GUESSES + 1],
 }
+
+/// Intervals of the first-guess table.
+const GUESSES: usize = 16;
 
 impl Bezier {
     pub fn new(x1: f32, y1: f32, x2: f32, y2: f32) -> Self {
-        Self { x: Cubic::new(x1, x2), y: Cubic::new(y1, y2), control: [x1, y1, x2, y2] }
+        let mut b = Self {
+            x: Cubic::new(x1, x2),
+            y: Cubic::new(y1, y2),
+            control: [x1, y1, x2, y2],
+            guesses: [0.0; GUESSES + 1],
+        };
+        for i in 0..=GUESSES {
+            b.guesses[i] = b.solve(i as f32 / GUESSES as f32, i as f32 / GUESSES as f32);
+        }
+        b
     }
 
     /// `[x1, y1, x2, y2]`.
@@ -95,7 +110,20 @@ impl Bezier {
         if x >= 1.0 {
             return 1.0;
         }
-        let mut s = x;
+        let at = x * GUESSES as f32;
+        let i = (at as usize).min(GUESSES - 1);
+        let guess = self.guesses[i] + (self.guesses[i + 1] - self.guesses[i]) * (at - i as f32);
+        self.solve(x, guess)
+    }
+
+    /// Newton's method from `s`, then bisection if the slope is too flat to converge.
+    fn solve(&self, x: f32, mut s: f32) -> f32 {
+        if x <= 0.0 {
+            return 0.0;
+        }
+        if x >= 1.0 {
+            return 1.0;
+        }
         for _ in 0..6 {
             let error = self.x.at(s) - x;
             if error.abs() < 1e-6 {
