@@ -1,0 +1,101 @@
+//! What the draw list shows: the active skin, animated slot colours, attachments and
+//! draw order, premultiplied tints, and batches split by image and blend mode.
+
+use gelenk_model::file::FileDocument;
+use gelenk_model::{BlendMode, Document};
+use gelenk_pose::Instance;
+use gelenk_render::DrawList;
+
+fn png() -> Vec<u8> {
+    let mut out = Vec::new();
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut out),
+        &[255u8; 4 * 4 * 4],
+        4,
+        4,
+        image::ExtendedColorType::Rgba8,
+    )
+    .unwrap();
+    out
+}
+
+fn doc() -> Document {
+    let json = r#"{
+      "format": "gelenk", "version": 1,
+      "bones": [{"name": "root"}],
+      "slots": [
+        {"name": "back", "bone": "root", "attachment": "body", "color": "ff000080"},
+        {"name": "front", "bone": "root", "attachment": "body", "blend": "additive"}
+      ],
+      "skins": [
+        {"name": "default", "attachments": {
+          "back": {"body": {"type": "region", "image": "a"}},
+          "front": {"body": {"type": "region", "image": "a"}}}},
+        {"name": "gold", "attachments": {"back": {"body": {"type": "region", "image": "b"}}}}
+      ],
+      "images": [{"name": "a"}, {"name": "b"}],
+      "animations": [{"name": "swap", "duration": 1,
+        "slots": {
+          "back": {"color": [{"time": 0, "color": "ff000080"}, {"time": 1, "color": "0000ffff"}]},
+          "front": {"attachment": [{"time": 0.5, "name": null}]}
+        },
+        "drawOrder": [{"time": 0.25, "order": ["front", "back"]}]
+      }]
+    }"#;
+    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let png = png();
+    Document::from_file(file, &[&png, &png]).unwrap()
+}
+
+fn built(doc: &Document, instance: &Instance) -> DrawList {
+    let mut list = DrawList::new();
+    list.build(doc, instance);
+    list
+}
+
+#[test]
+fn the_setup_pose_draws_each_slot_with_its_premultiplied_tint_and_blend_mode() {
+    let doc = doc();
+    let list = built(&doc, &Instance::new(&doc));
+    assert_eq!(list.vertices.len(), 8);
+    let alpha = 128.0 / 255.0;
+    assert_eq!(list.vertices[0].color, [alpha, 0.0, 0.0, alpha], "red at half alpha, premultiplied");
+    // Same image, different blend modes: two batches.
+    let batches: Vec<_> = list.batches.iter().map(|b| (b.image, b.blend)).collect();
+    assert_eq!(batches, [(0, BlendMode::Normal), (0, BlendMode::Additive)]);
+}
+
+#[test]
+fn switching_the_skin_changes_the_image_and_falls_back_to_the_default_skin() {
+    let doc = doc();
+    let mut instance = Instance::new(&doc);
+    instance.set_skin(doc.skin_index("gold"));
+    instance.update(&doc);
+    let images: Vec<_> = built(&doc, &instance).batches.iter().map(|b| b.image).collect();
+    // "back" comes from the gold skin; "front" is not in it and keeps the default's image.
+    assert_eq!(images, [1, 0]);
+}
+
+#[test]
+fn slot_timelines_animate_colour_attachment_and_draw_order() {
+    let doc = doc();
+    let mut instance = Instance::new(&doc);
+    assert!(instance.set_animation(&doc, Some("swap"), false));
+    instance.set_time(0.75);
+    instance.update(&doc);
+    let list = built(&doc, &instance);
+    // "front" is hidden from 0.5 on, so only "back" draws, now three quarters blue.
+    assert_eq!(list.vertices.len(), 4);
+    let [r, g, b, a] = list.vertices[0].color;
+    let alpha = 128.0 / 255.0 + (1.0 - 128.0 / 255.0) * 0.75;
+    assert!(
+        (a - alpha).abs() < 1e-5 && (r - 0.25 * a).abs() < 1e-5 && g == 0.0 && (b - 0.75 * a).abs() < 1e-5,
+        "{:?}",
+        [r, g, b, a]
+    );
+    // Before 0.5 both draw, and from 0.25 "front" is drawn first.
+    instance.set_time(0.3);
+    instance.update(&doc);
+    let blends: Vec<_> = built(&doc, &instance).batches.iter().map(|b| b.blend).collect();
+    assert_eq!(blends, [BlendMode::Additive, BlendMode::Normal]);
+}
