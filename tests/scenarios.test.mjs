@@ -54,7 +54,7 @@ function wasm(steps) {
   for (const s of steps) {
     switch (s.op) {
       case "set":
-        character.setLayer(s.layer, s.name, s.loop ?? true, s.mix ?? 0, s.speed ?? 1);
+        character.setLayer(s.layer, s.name, s.loop ?? true, s.mix ?? 0, s.speed ?? 1, s.start, s.end);
         break;
       case "add":
         character.addLayer(s.layer, s.name, s.loop ?? true, s.mix ?? 0, s.delay ?? undefined);

@@ -24,27 +24,15 @@ pub struct LocalPose {
 
 impl LocalPose {
     pub fn setup(doc: &Document) -> Self {
-        let mut pose = Self {
-            bones: Vec::with_capacity(doc.bones.len()),
-            slots: Vec::with_capacity(doc.slots.len()),
-            draw_order: Vec::with_capacity(doc.slots.len()),
-        };
-        pose.reset(doc);
-        pose
-    }
-
-    /// Returns to the setup pose without allocating (once sized for `doc`).
-    pub fn reset(&mut self, doc: &Document) {
-        self.bones.clear();
-        self.bones.extend(doc.bones.iter().map(|b| b.setup));
-        self.slots.clear();
-        self.slots.extend(doc.slots.iter().map(|s| SlotPose {
-            color: s.color,
-            dark: s.dark.unwrap_or([0.0; 3]),
-            attachment: s.attachment,
-        }));
-        self.draw_order.clear();
-        self.draw_order.extend(0..doc.slots.len());
+        Self {
+            bones: doc.bones.iter().map(|b| b.setup).collect(),
+            slots: doc
+                .slots
+                .iter()
+                .map(|s| SlotPose { color: s.color, dark: s.dark.unwrap_or([0.0; 3]), attachment: s.attachment })
+                .collect(),
+            draw_order: (0..doc.slots.len()).collect(),
+        }
     }
 
     /// Copies `other` into `self` without allocating (both sized for one document).
@@ -100,8 +88,6 @@ impl LocalPose {
 pub struct Mask<'a>(pub Option<&'a [bool]>);
 
 impl Mask<'_> {
-    pub const ALL: Mask<'static> = Mask(None);
-
     pub fn has(&self, bone: usize) -> bool {
         self.0.is_none_or(|m| m.get(bone).copied().unwrap_or(false))
     }

@@ -22,6 +22,10 @@ pub enum Step {
         mix: f32,
         #[serde(default = "one")]
         speed: f32,
+        #[serde(default)]
+        start: f32,
+        #[serde(default)]
+        end: Option<f32>,
     },
     /// Queue one after the layer's current entry.
     Add {
@@ -93,8 +97,8 @@ pub fn simulate(doc: &Document, scenario: &Scenario) -> Result<Value, String> {
     for (i, step) in scenario.steps.iter().enumerate() {
         let mixer = instance.mixer_mut();
         match step {
-            Step::Set { layer, name, looping, mix, speed } => {
-                let options = PlayOptions { looping: *looping, mix: *mix, speed: *speed, ..PlayOptions::default() };
+            Step::Set { layer, name, looping, mix, speed, start, end } => {
+                let options = PlayOptions { looping: *looping, mix: *mix, speed: *speed, start: *start, end: *end };
                 mixer.set(*layer, source(name)?, options);
             }
             Step::Add { layer, name, looping, mix, delay } => {

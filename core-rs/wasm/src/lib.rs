@@ -136,11 +136,22 @@ impl Character {
     }
 
     /// Plays `name` (an animation or blend space) on `layer`, crossfading from what the
-    /// layer played over `mix` seconds.
+    /// layer played over `mix` seconds, at `speed`, within the range `start`–`end` seconds
+    /// of the animation (default: all of it).
     #[wasm_bindgen(js_name = setLayer)]
-    pub fn set_layer(&mut self, layer: usize, name: &str, looping: bool, mix: f32, speed: f32) -> Result<(), JsError> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn set_layer(
+        &mut self,
+        layer: usize,
+        name: &str,
+        looping: bool,
+        mix: f32,
+        speed: f32,
+        start: Option<f32>,
+        end: Option<f32>,
+    ) -> Result<(), JsError> {
         let source = self.source(name)?;
-        let options = PlayOptions { looping, mix, speed, ..PlayOptions::default() };
+        let options = PlayOptions { looping, mix, speed, start: start.unwrap_or(0.0), end };
         self.instance.mixer_mut().set(layer, source, options);
         Ok(())
     }
