@@ -75,6 +75,7 @@ pub fn key_at(len: usize, time_of: impl Fn(usize) -> f32, time: f32) -> Option<u
 
 /// The keys around `time` and the eased fraction between them. Before the first key the
 /// first key holds, after the last the last key holds.
+#[inline]
 fn segment<V>(keys: &[Key<V>], time: f32) -> Option<(&Key<V>, &Key<V>, f32)> {
     let first = keys.first()?;
     let Some(i) = key_at(keys.len(), |i| keys[i].time, time) else {
@@ -91,6 +92,7 @@ fn segment<V>(keys: &[Key<V>], time: f32) -> Option<(&Key<V>, &Key<V>, f32)> {
 }
 
 /// A timeline's value at `time`, or `None` when it has no keys.
+#[inline]
 pub fn sample<V: Interpolate>(keys: &[Key<V>], time: f32) -> Option<V> {
     segment(keys, time).map(|(a, b, x)| V::interpolate(a.value, b.value, x))
 }

@@ -12,19 +12,21 @@ pub struct Affine {
     pub y: f32,
 }
 
-/// Sine and cosine of an angle in degrees, exact at multiples of 90° so that upright and
-/// axis-aligned bones get clean matrices (f32 `cos(π/2)` is not 0).
+/// Sine and cosine of an angle in degrees: reduced to within 45° of a multiple of 90°,
+/// then short polynomials (error below 1e-7). Exact at multiples of 90° (so upright bones
+/// get clean matrices), cheaper than the library call, and the same on every platform, so
+/// native and wasm poses agree.
 pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
-    let quarters = degrees / 90.0;
-    let whole = gelenk_anim::sample::round(quarters);
-    if quarters != whole {
-        return degrees.to_radians().sin_cos();
-    }
-    match (whole as i64).rem_euclid(4) {
-        0 => (0.0, 1.0),
-        1 => (1.0, 0.0),
-        2 => (0.0, -1.0),
-        _ => (-1.0, 0.0),
+    let quarters = gelenk_anim::sample::round(degrees / 90.0);
+    let x = (degrees - 90.0 * quarters).to_radians();
+    let x2 = x * x;
+    let sin = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
+    let cos = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0))));
+    match (quarters as i64).rem_euclid(4) {
+        0 => (sin, cos),
+        1 => (cos, -sin),
+        2 => (-sin, -cos),
+        _ => (-cos, sin),
     }
 }
 
@@ -71,6 +73,24 @@ impl Affine {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn sin_cos_degrees_matches_the_library(degrees in -3000.0f32..3000.0) {
+            let (sin, cos) = sin_cos_degrees(degrees);
+            let (s, c) = f64::from(degrees).to_radians().sin_cos();
+            prop_assert!((f64::from(sin) - s).abs() < 1e-6 && (f64::from(cos) - c).abs() < 1e-6, "{degrees}: {sin} {cos}");
+        }
+    }
+
+    #[test]
+    fn right_angles_are_exact() {
+        assert_eq!(sin_cos_degrees(0.0), (0.0, 1.0));
+        assert_eq!(sin_cos_degrees(90.0), (1.0, 0.0));
+        assert_eq!(sin_cos_degrees(-90.0), (-1.0, 0.0));
+        assert_eq!(sin_cos_degrees(540.0), (0.0, -1.0));
+    }
 
     fn close(a: f32, b: f32) -> bool {
         (a - b).abs() < 1e-5
