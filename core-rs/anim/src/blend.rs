@@ -5,7 +5,7 @@
 //! the neighbouring points (clamped beyond the ends).
 
 /// Point `i`'s weight before normalisation; `position(k)` gives point k of `count`.
-pub fn band_weight(count: usize, position: impl Fn(usize) -> [f32; 2], i: usize, at: [f32; 2]) -> f32 {
+fn band_weight(count: usize, position: impl Fn(usize) -> [f32; 2], i: usize, at: [f32; 2]) -> f32 {
     let pi = position(i);
     let to_at = [at[0] - pi[0], at[1] - pi[1]];
     let mut w = 1.0f32;

@@ -3,7 +3,7 @@
 //! some bones (then it replaces the layers below only there), additive (adds its
 //! difference from the setup pose), weighted, and crossfade to a new animation.
 
-use crate::blend::{band_weight, blend_weights};
+use crate::blend::blend_weights;
 use crate::local_pose::{apply_animation, LocalPose, Mask};
 use gelenk_model::{BlendSpace, Document, Transform};
 use std::collections::VecDeque;
@@ -245,13 +245,13 @@ impl Mixer {
                 }
             }
             if let Some(from) = layer.from.as_mut() {
-                step(doc, from, dt, &self.parameters);
+                step(doc, from, dt, &self.parameters, &mut self.scratch.weights);
             }
             let Some(current) = layer.current.as_mut() else {
                 continue;
             };
             let before = current.time;
-            step(doc, current, dt, &self.parameters);
+            step(doc, current, dt, &self.parameters, &mut self.scratch.weights);
             report_crossings(doc, index, current, before, &mut self.events);
             let due = layer.queue.front().is_some_and(|q| current.time >= q.at);
             if due {
@@ -374,7 +374,8 @@ fn space_position(space: &BlendSpace, parameters: &[f32]) -> [f32; 2] {
 }
 
 /// Advances an entry's time by `dt` seconds of real time.
-fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32]) {
+/// `weights` is scratch space with room for any blend space's points.
+fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32], weights: &mut [f32]) {
     let scaled = dt * entry.options.speed;
     match entry.source {
         Source::Animation(_) => entry.time += scaled,
@@ -384,16 +385,16 @@ fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32]) {
             let Some(space) = doc.blend_spaces.get(space) else {
                 return;
             };
-            let at = space_position(space, parameters);
-            let position = |k: usize| space.points[k].at;
-            let (mut total, mut duration) = (0.0, 0.0);
-            for (i, point) in space.points.iter().enumerate() {
-                let w = band_weight(space.points.len(), position, i, at);
-                total += w;
-                duration += w * doc.animations.get(point.animation).map_or(0.0, |a| a.duration);
-            }
-            if total > 0.0 && duration > 0.0 {
-                entry.time += scaled * total / duration;
+            let weights = &mut weights[..space.points.len()];
+            blend_weights(|k| space.points[k].at, space_position(space, parameters), weights);
+            let duration: f32 = space
+                .points
+                .iter()
+                .zip(weights.iter())
+                .map(|(p, w)| w * doc.animations.get(p.animation).map_or(0.0, |a| a.duration))
+                .sum();
+            if duration > 0.0 {
+                entry.time += scaled / duration;
             }
         }
     }

@@ -1,4 +1,3 @@
-use crate::Bounds;
 use gelenk_model::{Attachment, BlendMode, Document};
 use gelenk_pose::{region_corners, Instance};
 
@@ -79,14 +78,5 @@ impl DrawList {
             Some(b) if b.image == image && b.blend == blend => b.index_count += count,
             _ => self.batches.push(Batch { image, blend, first_index, index_count: count }),
         }
-    }
-
-    /// The box around every vertex, in world units.
-    pub fn bounds(&self) -> Bounds {
-        let mut b = Bounds::EMPTY;
-        for v in &self.vertices {
-            b.include(v.position);
-        }
-        b
     }
 }

@@ -18,9 +18,10 @@ use gelenk_pose::Instance;
 
 /// The box around everything the setup pose shows: a stable frame for fitting a view.
 pub fn setup_bounds(doc: &Document) -> Bounds {
-    let mut list = DrawList::new();
-    list.build(doc, &Instance::new(doc));
-    list.bounds()
+    match gelenk_pose::pose_bounds(doc, &Instance::new(doc)) {
+        Some([x0, y0, x1, y1]) => Bounds { min: [x0, y0], max: [x1, y1] },
+        None => Bounds::EMPTY,
+    }
 }
 
 /// Something that can draw a draw list as seen by a camera.
