@@ -8,4 +8,4 @@ mod mixer;
 pub mod sample;
 
 pub use local_pose::{apply_animation, lerp_transform, LocalPose, Mask, SlotPose};
-pub use mixer::{bone_mask, Mixer, MixerEvent, PlayOptions, Source};
+pub use mixer::{bone_mask, Mixer, MixerEvent, PlayOptions, Source, MAX_LAYERS};

@@ -1,6 +1,6 @@
 //! The local (parent-relative) pose of one instance: what timelines and the mixer write.
 
-use crate::sample::{lerp, lerp_angle, sample, sample_rotation, Interpolate};
+use crate::sample::{lerp, lerp_angle, sample, sample_angles, sample_rotation, Interpolate};
 use gelenk_model::{Animation, Document, Transform};
 
 /// A slot's animated state.
@@ -133,7 +133,7 @@ pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &
             bone.scale_x = setup.scale_x * x;
             bone.scale_y = setup.scale_y * y;
         }
-        if let Some([x, y]) = sample(&timeline.shear, time) {
+        if let Some([x, y]) = sample_angles(&timeline.shear, time) {
             bone.shear_x = setup.shear_x + x;
             bone.shear_y = setup.shear_y + y;
         }

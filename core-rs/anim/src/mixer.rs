@@ -99,6 +99,9 @@ struct Scratch {
     keys_slots: Vec<bool>,
 }
 
+/// Layers an instance may have; calls naming a higher layer are ignored.
+pub const MAX_LAYERS: usize = 64;
+
 /// Upper bound on event occurrences reported for one frame, so a huge time step on a
 /// tiny loop cannot flood the caller.
 const MAX_OCCURRENCES: usize = 1000;
@@ -131,11 +134,16 @@ impl Mixer {
         }
     }
 
-    fn layer_mut(&mut self, layer: usize) -> &mut Layer {
+    /// The layer, created on first use; `None` beyond [`MAX_LAYERS`] (calls naming such a
+    /// layer do nothing).
+    fn layer_mut(&mut self, layer: usize) -> Option<&mut Layer> {
+        if layer >= MAX_LAYERS {
+            return None;
+        }
         if self.layers.len() <= layer {
             self.layers.resize_with(layer + 1, || Layer { weight: 1.0, ..Layer::default() });
         }
-        &mut self.layers[layer]
+        self.layers.get_mut(layer)
     }
 
     pub fn layer_count(&self) -> usize {
@@ -146,7 +154,9 @@ impl Mixer {
     /// seconds. Clears the layer's queue.
     pub fn set(&mut self, layer: usize, source: Source, options: PlayOptions) {
         let options = options.sanitized();
-        let l = self.layer_mut(layer);
+        let Some(l) = self.layer_mut(layer) else {
+            return;
+        };
         l.queue.clear();
         let previous = l.current.take();
         l.from = previous.filter(|_| options.mix > 0.0);
@@ -160,7 +170,9 @@ impl Mixer {
     pub fn add(&mut self, doc: &Document, layer: usize, source: Source, options: PlayOptions, delay: Option<f32>) {
         let options = options.sanitized();
         let delay = delay.filter(|d| d.is_finite());
-        let l = self.layer_mut(layer);
+        let Some(l) = self.layer_mut(layer) else {
+            return;
+        };
         let Some(last) = l.queue.back().map(|q| &q.entry).or(l.current.as_ref()) else {
             self.set(layer, source, options);
             return;
@@ -171,6 +183,8 @@ impl Mixer {
             None if last.options.looping && length > 0.0 => ((last.time / length).floor() + 1.0) * length,
             None => length,
         };
+        // A moment that has already passed means "now", not a jump into the new animation.
+        let at = if l.queue.is_empty() { at.max(last.time) } else { at };
         l.queue.push_back(Queued { entry: Entry { source, options, time: 0.0 }, at });
     }
 
@@ -184,16 +198,22 @@ impl Mixer {
     }
 
     pub fn set_weight(&mut self, layer: usize, weight: f32) {
-        self.layer_mut(layer).weight = if weight.is_finite() { weight.max(0.0) } else { 0.0 };
+        if let Some(l) = self.layer_mut(layer) {
+            l.weight = if weight.is_finite() { weight.max(0.0) } else { 0.0 };
+        }
     }
 
     pub fn set_additive(&mut self, layer: usize, additive: bool) {
-        self.layer_mut(layer).additive = additive;
+        if let Some(l) = self.layer_mut(layer) {
+            l.additive = additive;
+        }
     }
 
     /// Restricts a layer to the bones marked `true` (see [`bone_mask`]); `None` for all.
     pub fn set_mask(&mut self, layer: usize, mask: Option<Vec<bool>>) {
-        self.layer_mut(layer).mask = mask;
+        if let Some(l) = self.layer_mut(layer) {
+            l.mask = mask;
+        }
     }
 
     pub fn set_parameter(&mut self, parameter: usize, value: f32) {
@@ -404,24 +424,49 @@ fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32], weights:
 /// Crossings are half-open, [before, after) when playing forwards, so frames that tile
 /// the time line report each occurrence exactly once, across loops too.
 fn report_crossings(doc: &Document, layer: usize, entry: &Entry, before: f32, out: &mut Vec<MixerEvent>) {
-    let Source::Animation(animation) = entry.source else {
-        return;
-    };
-    let Some((start, end)) = range(doc, animation, &entry.options) else {
-        return;
-    };
-    let length = end - start;
+    let length = play_length(doc, entry);
     let (lo, hi) = if entry.time >= before { (before, entry.time) } else { (entry.time, before) };
     if hi <= lo {
         return;
     }
-    let anim = &doc.animations[animation];
+    // Keyed events come from plain animations only (a blend space completes, below).
+    let keyed = match entry.source {
+        Source::Animation(i) => range(doc, i, &entry.options).map(|(start, end)| (i, start, end)),
+        Source::BlendSpace(_) => None,
+    };
+    if let Some((animation, start, end)) = keyed {
+        report_keys(layer, animation, &doc.animations[animation], start, end, &entry.options, lo, hi, out);
+    }
+    if entry.options.looping && length > 0.0 {
+        let loops = ((hi / length).floor() - (lo / length).floor()).clamp(0.0, MAX_OCCURRENCES as f32) as usize;
+        for _ in 0..loops {
+            out.push(MixerEvent::Complete { layer, source: entry.source });
+        }
+    } else if lo < length && length <= hi {
+        out.push(MixerEvent::Complete { layer, source: entry.source });
+    }
+}
+
+/// Reports the event keys of one animation crossed inside [lo, hi) of its played time.
+#[allow(clippy::too_many_arguments)]
+fn report_keys(
+    layer: usize,
+    animation: usize,
+    anim: &gelenk_model::Animation,
+    start: f32,
+    end: f32,
+    options: &PlayOptions,
+    lo: f32,
+    hi: f32,
+    out: &mut Vec<MixerEvent>,
+) {
+    let length = end - start;
     for (key, event) in anim.events.iter().enumerate() {
         if event.time < start || event.time > end {
             continue;
         }
         let offset = event.time - start;
-        if entry.options.looping && length > 0.0 {
+        if options.looping && length > 0.0 {
             // Occurrences at offset + k·length inside [lo, hi).
             let first = ((lo - offset) / length).ceil() as i64;
             let mut k = first;
@@ -434,14 +479,6 @@ fn report_crossings(doc: &Document, layer: usize, entry: &Entry, before: f32, ou
         } else if lo <= offset && offset < hi {
             out.push(MixerEvent::Event { layer, animation, key });
         }
-    }
-    if entry.options.looping && length > 0.0 {
-        let loops = ((hi / length).floor() - (lo / length).floor()).clamp(0.0, MAX_OCCURRENCES as f32) as usize;
-        for _ in 0..loops {
-            out.push(MixerEvent::Complete { layer, source: entry.source });
-        }
-    } else if lo < length && length <= hi {
-        out.push(MixerEvent::Complete { layer, source: entry.source });
     }
 }
 

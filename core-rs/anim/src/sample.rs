@@ -97,6 +97,12 @@ pub fn sample<V: Interpolate>(keys: &[Key<V>], time: f32) -> Option<V> {
     segment(keys, time).map(|(a, b, x)| V::interpolate(a.value, b.value, x))
 }
 
+/// A pair of angles (shear X and Y) at `time`, each turning the short way.
+#[inline]
+pub fn sample_angles(keys: &[Key<[f32; 2]>], time: f32) -> Option<[f32; 2]> {
+    segment(keys, time).map(|(a, b, x)| [lerp_angle(a.value[0], b.value[0], x), lerp_angle(a.value[1], b.value[1], x)])
+}
+
 /// A rotation timeline at `time`, turning the short way between neighbouring keys.
 pub fn sample_rotation(keys: &[Key<f32>], time: f32) -> Option<f32> {
     segment(keys, time).map(|(a, b, x)| lerp_angle(a.value, b.value, x))

@@ -252,3 +252,37 @@ fn bad_numbers_from_callers_never_reach_the_pose() {
         .iter()
         .all(|b| [b.x, b.y, b.rotation, b.scale_x, b.scale_y, b.shear_x, b.shear_y].iter().all(|v| v.is_finite())));
 }
+
+#[test]
+fn layers_beyond_the_limit_are_ignored_not_a_crash() {
+    let doc = doc();
+    let mut mixer = Mixer::new(&doc);
+    mixer.set(usize::MAX, SWING, PlayOptions::default());
+    mixer.set_weight(u32::MAX as usize, 0.5);
+    mixer.set_mask(gelenk_anim::MAX_LAYERS, None);
+    assert_eq!(mixer.layer_count(), 0);
+}
+
+#[test]
+fn queueing_after_a_finished_one_shot_plays_the_next_from_its_start() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, false);
+    mixer.advance(&doc, 10.0);
+    mixer.add(&doc, 0, RAISE, PlayOptions { looping: false, ..PlayOptions::default() }, None);
+    mixer.advance(&doc, 0.1);
+    assert_eq!(mixer.source(0), Some(RAISE));
+    assert!(mixer.time(0).unwrap() <= 0.1 + 1e-6, "{:?}", mixer.time(0));
+}
+
+#[test]
+fn a_blend_space_completes_once_per_cycle() {
+    let doc = doc();
+    let mut mixer = playing(&doc, Source::BlendSpace(0), true);
+    let mut completes = 0;
+    for _ in 0..100 {
+        // speed 0: cycles of swing's 1 s.
+        mixer.advance(&doc, 0.05);
+        completes += mixer.events().iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count();
+    }
+    assert_eq!(completes, 5);
+}

@@ -11,6 +11,9 @@ use std::fmt::Display;
 const MAX_BONES: usize = 10_000;
 const MAX_SLOTS: usize = 10_000;
 const MAX_KEYS: usize = 1_000_000;
+/// The largest magnitude of any number in a document: far beyond any real rig, and small
+/// enough that interpolating between two such numbers cannot overflow to infinity.
+const MAX_MAGNITUDE: f32 = 1e6;
 /// More problems than this are summarised, so a broken file gives a readable message.
 const MAX_PROBLEMS: usize = 50;
 
@@ -47,6 +50,8 @@ impl<'a> Validator<'a> {
     fn finite(&mut self, path: impl Display, values: &[f32]) {
         if let Some(v) = values.iter().find(|v| !v.is_finite()) {
             self.problem(path, format!("{v} is not a finite number"));
+        } else if let Some(v) = values.iter().find(|v| v.abs() > MAX_MAGNITUDE) {
+            self.problem(path, format!("{v} is out of range (numbers are limited to ±{MAX_MAGNITUDE:e})"));
         }
     }
 
@@ -424,9 +429,9 @@ impl<'a> Validator<'a> {
             self.time(path.clone(), k.time);
             let order = k.order.as_ref().map(|names| {
                 let order: Vec<usize> = names.iter().filter_map(|n| slot_index.get(n.as_str()).copied()).collect();
-                let mut seen = vec![false; slot_index.len()];
+                let mut seen = vec![false; self.file.slots.len()];
                 let complete = order.len() == names.len()
-                    && names.len() == slot_index.len()
+                    && names.len() == self.file.slots.len()
                     && order.iter().all(|&s| !std::mem::replace(&mut seen[s], true));
                 if !complete {
                     self.problem(format!("{path}.order"), "must name every slot exactly once");

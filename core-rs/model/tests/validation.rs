@@ -132,3 +132,24 @@ fn newer_versions_and_foreign_json_are_refused() {
     let e = load(r#"{"format":"other","version":1}"#).unwrap_err();
     assert!(e.to_string().contains("expected \"gelenk\""), "{e}");
 }
+
+#[test]
+fn duplicate_slot_names_with_a_draw_order_are_problems_not_a_crash() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"root"}],
+            "slots":[{"name":"a","bone":"root"},{"name":"a","bone":"root"},{"name":"b","bone":"root"}],
+            "animations":[{"name":"x","drawOrder":[{"time":0,"order":["a","b"]}]}]}"#,
+    );
+    assert!(p.contains(&"slots.a: the name is used twice; names must be unique".to_string()), "{p:?}");
+    assert!(p.contains(&"animations.x.drawOrder[0].order: must name every slot exactly once".to_string()), "{p:?}");
+}
+
+#[test]
+fn huge_numbers_are_refused_before_they_can_overflow_a_pose() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"root"}],
+            "animations":[{"name":"x","bones":{"root":{"translate":[{"time":0,"x":-3e38,"y":0},{"time":1,"x":3e38,"y":0}]}}}]}"#,
+    );
+    assert_eq!(p.len(), 2, "{p:?}");
+    assert!(p[0].contains("out of range"), "{p:?}");
+}

@@ -54,6 +54,10 @@ impl Affine {
         }
     }
 
+    pub fn is_finite(&self) -> bool {
+        [self.a, self.b, self.c, self.d, self.x, self.y].iter().all(|v| v.is_finite())
+    }
+
     pub fn apply(&self, px: f32, py: f32) -> (f32, f32) {
         (self.a * px + self.b * py + self.x, self.c * px + self.d * py + self.y)
     }

@@ -103,6 +103,10 @@ impl Instance {
                 Some(p) => child_world(&self.world[p], local, bone.inherit),
                 None => Affine::from_local(local),
             };
+            // Validated numbers keep every pose finite in practice; a pathological chain
+            // (many huge scales) would overflow, and then the bone collapses instead of
+            // spreading NaN to the renderer and to callers.
+            let w = if w.is_finite() { w } else { Affine { a: 0.0, b: 0.0, c: 0.0, d: 0.0, x: 0.0, y: 0.0 } };
             self.world[i] = w;
             self.world_buffer[i * WORLD_STRIDE..(i + 1) * WORLD_STRIDE]
                 .copy_from_slice(&[w.a, w.b, w.c, w.d, w.x, w.y]);

@@ -26,7 +26,8 @@ fn inside_quad(quad: &[([f32; 2], [f32; 2]); 4], p: [f32; 2]) -> bool {
             sign = cross.signum();
         }
     }
-    true
+    // A quad collapsed to a point or a line (scaled to 0) covers nothing.
+    sign != 0.0
 }
 
 /// The topmost slot whose attachment covers the world point, if any.

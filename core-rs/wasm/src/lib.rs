@@ -6,7 +6,7 @@
 #[cfg(target_arch = "wasm32")]
 mod canvas;
 
-use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source};
+use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source, MAX_LAYERS};
 use gelenk_model::Document;
 use gelenk_pose::{content_bounds, find_source, pick_bone, pick_slot, pose_bounds, Instance, WORLD_STRIDE};
 use std::rc::Rc;
@@ -113,6 +113,15 @@ fn unknown(what: &str, name: &str) -> JsError {
     JsError::new(&format!("no {what} named '{name}'"))
 }
 
+/// Refuses layer numbers the mixer would ignore, so the caller learns about the mistake.
+fn check_layer(layer: usize) -> Result<(), JsError> {
+    if layer < MAX_LAYERS {
+        Ok(())
+    } else {
+        Err(JsError::new(&format!("layer {layer} is out of range (layers are 0 to {})", MAX_LAYERS - 1)))
+    }
+}
+
 #[wasm_bindgen]
 impl Character {
     #[wasm_bindgen(constructor)]
@@ -150,6 +159,7 @@ impl Character {
         start: Option<f32>,
         end: Option<f32>,
     ) -> Result<(), JsError> {
+        check_layer(layer)?;
         let source = self.source(name)?;
         let options = PlayOptions { looping, mix, speed, start: start.unwrap_or(0.0), end };
         self.instance.mixer_mut().set(layer, source, options);
@@ -179,19 +189,24 @@ impl Character {
     }
 
     #[wasm_bindgen(js_name = setLayerWeight)]
-    pub fn set_layer_weight(&mut self, layer: usize, weight: f32) {
+    pub fn set_layer_weight(&mut self, layer: usize, weight: f32) -> Result<(), JsError> {
+        check_layer(layer)?;
         self.instance.mixer_mut().set_weight(layer, weight);
+        Ok(())
     }
 
     #[wasm_bindgen(js_name = setLayerAdditive)]
-    pub fn set_layer_additive(&mut self, layer: usize, additive: bool) {
+    pub fn set_layer_additive(&mut self, layer: usize, additive: bool) -> Result<(), JsError> {
+        check_layer(layer)?;
         self.instance.mixer_mut().set_additive(layer, additive);
+        Ok(())
     }
 
     /// Restricts `layer` to the named bones (and, with `recursive`, their descendants);
     /// an empty list removes the mask.
     #[wasm_bindgen(js_name = setLayerMask)]
     pub fn set_layer_mask(&mut self, layer: usize, bones: Vec<String>, recursive: bool) -> Result<(), JsError> {
+        check_layer(layer)?;
         let roots = bones
             .iter()
             .map(|b| self.doc.bone_index(b).ok_or_else(|| unknown("bone", b)))
@@ -248,7 +263,7 @@ impl Character {
         self.instance.mixer().events().len()
     }
 
-    /// The events crossed since the last call, as `{type: "event" | "complete", layer,
+    /// The events crossed by the last `advance`, as `{type: "event" | "complete", layer,
     /// animation, name, int, float, string}` objects.
     #[wasm_bindgen(js_name = takeEvents)]
     pub fn take_events(&mut self) -> Result<js_sys::Array, JsValue> {

@@ -53,7 +53,9 @@ export class Player {
     private readonly clear: [number, number, number, number],
   ) {
     this.playing = options.autoplay;
-    this.contentBounds = project.contentBounds();
+    const bounds = project.contentBounds();
+    // A project that shows nothing has no bounds: frame the origin instead.
+    this.contentBounds = bounds.every(Number.isFinite) ? bounds : new Float32Array([-1, -1, 1, 1]);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(canvas);
     this.resize();
@@ -65,12 +67,22 @@ export class Player {
     const bytes = options.data ?? (await fetchBytes(options.src));
     const core = await loadCore(options.flavor);
     const project = core.wasm.Project.load(bytes);
-    const character = new core.wasm.Character(project);
-    const animation = options.animation ?? project.animationNames()[0];
-    if (animation !== undefined) character.setAnimation(animation, options.loop ?? true);
-    sizeToElement(canvas);
-    const renderer = await core.wasm.CanvasRenderer.create(canvas);
-    renderer.setProject(project);
+    let character: Character | undefined;
+    let renderer: CanvasRenderer | undefined;
+    try {
+      character = new core.wasm.Character(project);
+      const animation = options.animation ?? project.animationNames()[0];
+      if (animation !== undefined) character.setAnimation(animation, options.loop ?? true);
+      sizeToElement(canvas);
+      renderer = await core.wasm.CanvasRenderer.create(canvas);
+      renderer.setProject(project);
+    } catch (error) {
+      // Nothing is left behind in wasm memory when loading fails half-way.
+      renderer?.free();
+      character?.free();
+      project.free();
+      throw error;
+    }
     return new Player(
       canvas,
       core,
