@@ -270,17 +270,29 @@ impl Mixer {
             let Some(current) = layer.current.as_mut() else {
                 continue;
             };
+            if layer.queue.is_empty() {
+                rebase(doc, current);
+            }
             let before = current.time;
             step(doc, current, dt, &self.parameters, &mut self.scratch.weights);
+            let due = layer.queue.front().map(|q| q.at).filter(|&at| current.time >= at);
+            let Some(at) = due else {
+                report_crossings(doc, index, current, before, &mut self.events);
+                continue;
+            };
+            // The old entry plays up to the switch point, the new one from its start.
+            let after = current.time;
+            current.time = at.max(before);
             report_crossings(doc, index, current, before, &mut self.events);
-            let due = layer.queue.front().is_some_and(|q| current.time >= q.at);
-            if due {
-                if let Some(next) = layer.queue.pop_front() {
-                    let overshoot = (current.time - next.at).max(0.0);
-                    let previous = layer.current.replace(Entry { time: overshoot, ..next.entry });
-                    layer.mix_elapsed = 0.0;
-                    layer.mix_duration = next.entry.options.mix.max(0.0);
-                    layer.from = previous.filter(|_| next.entry.options.mix > 0.0);
+            current.time = after;
+            if let Some(next) = layer.queue.pop_front() {
+                let overshoot = (after - next.at).max(0.0);
+                let previous = layer.current.replace(Entry { time: overshoot, ..next.entry });
+                layer.mix_elapsed = 0.0;
+                layer.mix_duration = next.entry.options.mix.max(0.0);
+                layer.from = previous.filter(|_| next.entry.options.mix > 0.0);
+                if let Some(started) = &layer.current {
+                    report_crossings(doc, index, started, 0.0, &mut self.events);
                 }
             }
         }
@@ -392,6 +404,18 @@ fn space_position(space: &BlendSpace, parameters: &[f32]) -> [f32; 2] {
     let value = |k: usize| space.parameters.get(k).and_then(|&p| parameters.get(p)).copied().unwrap_or(0.0);
     [value(0), value(1)]
 }
+
+/// Keeps a long-looping entry's time small, so f32 precision never runs out (after days
+/// of play a 1/60 s step would round away): whole loops are dropped, the phase is kept.
+fn rebase(doc: &Document, entry: &mut Entry) {
+    let length = play_length(doc, entry);
+    if entry.options.looping && length > 0.0 && entry.time.abs() > REBASE_LOOPS * length {
+        entry.time = entry.time.rem_euclid(length);
+    }
+}
+
+/// Loops after which a looping entry's time is rebased.
+const REBASE_LOOPS: f32 = 1024.0;
 
 /// Advances an entry's time by `dt` seconds of real time.
 /// `weights` is scratch space with room for any blend space's points.

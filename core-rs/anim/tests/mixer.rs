@@ -286,3 +286,34 @@ fn a_blend_space_completes_once_per_cycle() {
     }
     assert_eq!(completes, 5);
 }
+
+#[test]
+fn a_queued_animation_fires_its_own_first_events_and_the_old_one_none_past_the_switch() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, true);
+    mixer.advance(&doc, 0.9);
+    // Queued to start when this loop ends (at 1.0 s); the next step overshoots by 0.05 s.
+    mixer.add(&doc, 0, SWING, PlayOptions::default(), None);
+    mixer.advance(&doc, 0.15);
+    let keys: Vec<usize> = mixer
+        .events()
+        .iter()
+        .filter_map(|e| match e {
+            MixerEvent::Event { key, .. } => Some(*key),
+            _ => None,
+        })
+        .collect();
+    // The old loop ends (complete) without re-firing its t = 0 key; the new entry fires it once.
+    assert_eq!(keys, [0], "{:?}", mixer.events());
+    assert_eq!(mixer.events().iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count(), 1);
+}
+
+#[test]
+fn days_of_looping_keep_the_time_precise() {
+    let doc = doc();
+    let mut mixer = playing(&doc, SWING, true);
+    mixer.seek(0, 1.0e6 + 0.25);
+    mixer.advance(&doc, 1.0 / 60.0);
+    let t = mixer.time(0).unwrap();
+    assert!((t.rem_euclid(1.0) - (0.25 + 1.0 / 60.0)).abs() < 1e-3, "{t}");
+}
