@@ -66,6 +66,18 @@ struct Entry {
     time: f32,
 }
 
+impl Entry {
+    /// A new entry at the start of its play-through: time 0, or its end when it plays
+    /// backwards.
+    fn new(doc: &Document, source: Source, options: PlayOptions) -> Self {
+        let mut entry = Entry { source, options, time: 0.0 };
+        if options.speed < 0.0 {
+            entry.time = play_length(doc, &entry);
+        }
+        entry
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 struct Queued {
     entry: Entry,
@@ -152,7 +164,7 @@ impl Mixer {
 
     /// Plays `source` on `layer` now, crossfading from what it played over `options.mix`
     /// seconds. Clears the layer's queue.
-    pub fn set(&mut self, layer: usize, source: Source, options: PlayOptions) {
+    pub fn set(&mut self, doc: &Document, layer: usize, source: Source, options: PlayOptions) {
         let options = options.sanitized();
         let Some(l) = self.layer_mut(layer) else {
             return;
@@ -162,7 +174,7 @@ impl Mixer {
         l.from = previous.filter(|_| options.mix > 0.0);
         l.mix_elapsed = 0.0;
         l.mix_duration = options.mix.max(0.0);
-        l.current = Some(Entry { source, options, time: 0.0 });
+        l.current = Some(Entry::new(doc, source, options));
     }
 
     /// Queues `source` after what the layer plays: after `delay` seconds of the current
@@ -174,18 +186,27 @@ impl Mixer {
             return;
         };
         let Some(last) = l.queue.back().map(|q| &q.entry).or(l.current.as_ref()) else {
-            self.set(layer, source, options);
+            self.set(doc, layer, source, options);
             return;
         };
         let length = play_length(doc, last);
+        let forward = last.options.speed >= 0.0;
         let at = match delay {
-            Some(d) => d,
-            None if last.options.looping && length > 0.0 => ((last.time / length).floor() + 1.0) * length,
-            None => length,
+            // The delay counts play time from the entry's start, in its direction.
+            Some(d) if forward => d,
+            Some(d) => length - d,
+            None if last.options.looping && length > 0.0 && forward => ((last.time / length).floor() + 1.0) * length,
+            None if last.options.looping && length > 0.0 => ((last.time / length).ceil() - 1.0) * length,
+            None if forward => length,
+            None => 0.0,
         };
         // A moment that has already passed means "now", not a jump into the new animation.
-        let at = if l.queue.is_empty() { at.max(last.time) } else { at };
-        l.queue.push_back(Queued { entry: Entry { source, options, time: 0.0 }, at });
+        let at = match (l.queue.is_empty(), forward) {
+            (true, true) => at.max(last.time),
+            (true, false) => at.min(last.time),
+            (false, _) => at,
+        };
+        l.queue.push_back(Queued { entry: Entry::new(doc, source, options), at });
     }
 
     /// Stops the layer (it then leaves the pose of the layers below untouched).
@@ -275,24 +296,34 @@ impl Mixer {
             }
             let before = current.time;
             step(doc, current, dt, &self.parameters, &mut self.scratch.weights);
-            let due = layer.queue.front().map(|q| q.at).filter(|&at| current.time >= at);
+            let forward = current.options.speed >= 0.0;
+            let due =
+                layer
+                    .queue
+                    .front()
+                    .map(|q| q.at)
+                    .filter(|&at| if forward { current.time >= at } else { current.time <= at });
             let Some(at) = due else {
                 report_crossings(doc, index, current, before, &mut self.events);
                 continue;
             };
             // The old entry plays up to the switch point, the new one from its start.
             let after = current.time;
-            current.time = at.max(before);
+            current.time = if forward { at.max(before) } else { at.min(before) };
             report_crossings(doc, index, current, before, &mut self.events);
             current.time = after;
             if let Some(next) = layer.queue.pop_front() {
-                let overshoot = (after - next.at).max(0.0);
-                let previous = layer.current.replace(Entry { time: overshoot, ..next.entry });
+                let overshoot = (after - next.at).abs();
+                let mut started = next.entry;
+                let before_start = started.time;
+                started.time += overshoot.copysign(started.options.speed);
+                let previous = layer.current.replace(started);
+                let mix = layer.current.as_ref().map_or(0.0, |e| e.options.mix);
                 layer.mix_elapsed = 0.0;
-                layer.mix_duration = next.entry.options.mix.max(0.0);
-                layer.from = previous.filter(|_| next.entry.options.mix > 0.0);
+                layer.mix_duration = mix.max(0.0);
+                layer.from = previous.filter(|_| mix > 0.0);
                 if let Some(started) = &layer.current {
-                    report_crossings(doc, index, started, 0.0, &mut self.events);
+                    report_crossings(doc, index, started, before_start, &mut self.events);
                 }
             }
         }
@@ -449,7 +480,8 @@ fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32], weights:
 /// the time line report each occurrence exactly once, across loops too.
 fn report_crossings(doc: &Document, layer: usize, entry: &Entry, before: f32, out: &mut Vec<MixerEvent>) {
     let length = play_length(doc, entry);
-    let (lo, hi) = if entry.time >= before { (before, entry.time) } else { (entry.time, before) };
+    let forward = entry.time >= before;
+    let (lo, hi) = if forward { (before, entry.time) } else { (entry.time, before) };
     if hi <= lo {
         return;
     }
@@ -459,19 +491,47 @@ fn report_crossings(doc: &Document, layer: usize, entry: &Entry, before: f32, ou
         Source::BlendSpace(_) => None,
     };
     if let Some((animation, start, end)) = keyed {
-        report_keys(layer, animation, &doc.animations[animation], start, end, &entry.options, lo, hi, out);
+        let span = Span { lo, hi, forward };
+        report_keys(layer, animation, &doc.animations[animation], start, end, entry.options.looping, span, out);
     }
-    if entry.options.looping && length > 0.0 {
-        let loops = ((hi / length).floor() - (lo / length).floor()).clamp(0.0, MAX_OCCURRENCES as f32) as usize;
-        for _ in 0..loops {
-            out.push(MixerEvent::Complete { layer, source: entry.source });
-        }
-    } else if lo < length && length <= hi {
+    // A play-through ends where the direction of play reaches a loop boundary (or the
+    // far end of a one-shot): forwards at k·length in (lo, hi], backwards in [lo, hi).
+    let completes = if entry.options.looping && length > 0.0 {
+        let loops = if forward {
+            (hi / length).floor() - (lo / length).floor()
+        } else {
+            (hi / length).ceil() - (lo / length).ceil()
+        };
+        loops.clamp(0.0, MAX_OCCURRENCES as f32) as usize
+    } else {
+        usize::from(if forward { lo < length && length <= hi } else { lo <= 0.0 && 0.0 < hi })
+    };
+    for _ in 0..completes {
         out.push(MixerEvent::Complete { layer, source: entry.source });
     }
 }
 
-/// Reports the event keys of one animation crossed inside [lo, hi) of its played time.
+/// Played time that moved from `lo` to `hi` (`forward`) or from `hi` to `lo`.
+#[derive(Clone, Copy)]
+struct Span {
+    lo: f32,
+    hi: f32,
+    forward: bool,
+}
+
+impl Span {
+    /// Whether playback crossed time `t`: forwards over [lo, hi), backwards over (lo, hi],
+    /// so consecutive frames report each crossing exactly once.
+    fn crosses(&self, t: f32) -> bool {
+        if self.forward {
+            self.lo <= t && t < self.hi
+        } else {
+            self.lo < t && t <= self.hi
+        }
+    }
+}
+
+/// Reports the event keys of one animation that playback crossed during `span`.
 #[allow(clippy::too_many_arguments)]
 fn report_keys(
     layer: usize,
@@ -479,28 +539,30 @@ fn report_keys(
     anim: &gelenk_model::Animation,
     start: f32,
     end: f32,
-    options: &PlayOptions,
-    lo: f32,
-    hi: f32,
+    looping: bool,
+    span: Span,
     out: &mut Vec<MixerEvent>,
 ) {
     let length = end - start;
+    let Span { lo, hi, .. } = span;
     for (key, event) in anim.events.iter().enumerate() {
         if event.time < start || event.time > end {
             continue;
         }
         let offset = event.time - start;
-        if options.looping && length > 0.0 {
+        if looping && length > 0.0 {
             // Occurrences at offset + k·length inside [lo, hi).
-            let first = ((lo - offset) / length).ceil() as i64;
-            let mut k = first;
+            // Occurrences at offset + k·length inside the span.
+            let mut k = ((lo - offset) / length).floor() as i64;
             let mut count = 0;
-            while offset + k as f32 * length < hi && count < MAX_OCCURRENCES {
-                out.push(MixerEvent::Event { layer, animation, key });
+            while offset + k as f32 * length <= hi && count < MAX_OCCURRENCES {
+                if span.crosses(offset + k as f32 * length) {
+                    out.push(MixerEvent::Event { layer, animation, key });
+                    count += 1;
+                }
                 k += 1;
-                count += 1;
             }
-        } else if lo <= offset && offset < hi {
+        } else if span.crosses(offset) {
             out.push(MixerEvent::Event { layer, animation, key });
         }
     }

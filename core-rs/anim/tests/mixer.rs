@@ -60,7 +60,7 @@ fn max_difference(a: &LocalPose, b: &LocalPose) -> f32 {
 
 fn playing(doc: &Document, source: Source, looping: bool) -> Mixer {
     let mut mixer = Mixer::new(doc);
-    mixer.set(0, source, PlayOptions { looping, ..PlayOptions::default() });
+    mixer.set(doc, 0, source, PlayOptions { looping, ..PlayOptions::default() });
     mixer
 }
 
@@ -81,7 +81,7 @@ proptest! {
         let mut mixer = playing(&doc, SWING, true);
         mixer.seek(0, t);
         let below = pose(&doc, &mut mixer);
-        mixer.set(1, RAISE, PlayOptions::default());
+        mixer.set(&doc, 1, RAISE, PlayOptions::default());
         mixer.seek(1, t);
         mixer.set_weight(1, weight);
         mixer.set_mask(1, Some(bone_mask(&doc, &[3], false)));
@@ -97,7 +97,7 @@ proptest! {
         let mut mixer = playing(&doc, SWING, true);
         mixer.seek(0, t);
         let below = pose(&doc, &mut mixer);
-        mixer.set(1, RAISE, PlayOptions::default());
+        mixer.set(&doc, 1, RAISE, PlayOptions::default());
         mixer.set_additive(1, true);
         mixer.set_weight(1, 0.0);
         prop_assert_eq!(pose(&doc, &mut mixer), below);
@@ -158,7 +158,7 @@ fn a_crossfade_starts_at_the_old_pose_and_ends_at_the_new_one_continuously() {
     let mut mixer = playing(&doc, SWING, true);
     mixer.seek(0, 0.3);
     let old = pose(&doc, &mut mixer);
-    mixer.set(0, RAISE, PlayOptions { mix: 0.5, ..PlayOptions::default() });
+    mixer.set(&doc, 0, RAISE, PlayOptions { mix: 0.5, ..PlayOptions::default() });
     let mut previous = pose(&doc, &mut mixer);
     assert!(max_difference(&previous, &old) < 1e-4, "the crossfade starts at the old pose");
     let dt = 0.005;
@@ -180,7 +180,7 @@ fn an_additive_layer_adds_its_difference_from_the_setup_pose() {
     let mut mixer = playing(&doc, SWING, true);
     mixer.seek(0, 0.5);
     let below = pose(&doc, &mut mixer);
-    mixer.set(1, RAISE, PlayOptions::default());
+    mixer.set(&doc, 1, RAISE, PlayOptions::default());
     mixer.set_additive(1, true);
     mixer.set_weight(1, 0.5);
     let added = pose(&doc, &mut mixer);
@@ -239,7 +239,12 @@ fn bad_numbers_from_callers_never_reach_the_pose() {
     let doc = doc();
     let mut mixer = Mixer::new(&doc);
     let nan = f32::NAN;
-    mixer.set(0, SWING, PlayOptions { speed: nan, mix: f32::INFINITY, start: nan, end: Some(nan), looping: true });
+    mixer.set(
+        &doc,
+        0,
+        SWING,
+        PlayOptions { speed: nan, mix: f32::INFINITY, start: nan, end: Some(nan), looping: true },
+    );
     mixer.add(&doc, 0, RAISE, PlayOptions { speed: f32::NEG_INFINITY, ..PlayOptions::default() }, Some(nan));
     mixer.set_weight(1, nan);
     mixer.set_parameter(0, nan);
@@ -257,7 +262,7 @@ fn bad_numbers_from_callers_never_reach_the_pose() {
 fn layers_beyond_the_limit_are_ignored_not_a_crash() {
     let doc = doc();
     let mut mixer = Mixer::new(&doc);
-    mixer.set(usize::MAX, SWING, PlayOptions::default());
+    mixer.set(&doc, usize::MAX, SWING, PlayOptions::default());
     mixer.set_weight(u32::MAX as usize, 0.5);
     mixer.set_mask(gelenk_anim::MAX_LAYERS, None);
     assert_eq!(mixer.layer_count(), 0);
@@ -316,4 +321,59 @@ fn days_of_looping_keep_the_time_precise() {
     mixer.advance(&doc, 1.0 / 60.0);
     let t = mixer.time(0).unwrap();
     assert!((t.rem_euclid(1.0) - (0.25 + 1.0 / 60.0)).abs() < 1e-3, "{t}");
+}
+
+fn backwards(looping: bool) -> PlayOptions {
+    PlayOptions { looping, speed: -1.0, ..PlayOptions::default() }
+}
+
+#[test]
+fn a_one_shot_played_backwards_starts_at_its_end_and_completes_at_its_start() {
+    let doc = doc();
+    let mut mixer = Mixer::new(&doc);
+    mixer.set(&doc, 0, SWING, backwards(false));
+    let mut forwards = playing(&doc, SWING, false);
+    forwards.seek(0, 0.7);
+    mixer.advance(&doc, 0.3);
+    assert!(
+        max_difference(&pose(&doc, &mut mixer), &pose(&doc, &mut forwards)) < 1e-4,
+        "0.3 s back from the end is 0.7"
+    );
+    let mut completes = 0;
+    for _ in 0..10 {
+        mixer.advance(&doc, 0.1);
+        completes += mixer.events().iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count();
+    }
+    assert_eq!(completes, 1);
+}
+
+#[test]
+fn a_loop_played_backwards_reports_each_crossing_once() {
+    let doc = doc();
+    let mut mixer = Mixer::new(&doc);
+    mixer.set(&doc, 0, SWING, backwards(true));
+    let (mut events, mut completes) = (0, 0);
+    for _ in 0..29 {
+        mixer.advance(&doc, 0.1);
+        events += mixer.events().iter().filter(|e| matches!(e, MixerEvent::Event { .. })).count();
+        completes += mixer.events().iter().filter(|e| matches!(e, MixerEvent::Complete { .. })).count();
+    }
+    // 2.9 s backwards from 1.0 down to -1.9: each of the 3 keys is crossed 3 times (the key
+    // at 0 ≡ 1.0 right at the start, as a forward loop fires it at 0), and the loop
+    // boundaries at 0 and -1 are reached (the start at 1.0 is no completion).
+    assert_eq!((events, completes), (9, 2));
+}
+
+#[test]
+fn a_queued_animation_follows_a_loop_played_backwards() {
+    let doc = doc();
+    let mut mixer = Mixer::new(&doc);
+    mixer.set(&doc, 0, SWING, backwards(true));
+    mixer.advance(&doc, 0.4);
+    mixer.add(&doc, 0, RAISE, PlayOptions::default(), None);
+    mixer.advance(&doc, 0.5);
+    assert_eq!(mixer.source(0), Some(SWING));
+    mixer.advance(&doc, 0.2);
+    assert_eq!(mixer.source(0), Some(RAISE), "the backwards loop ended at its start, 1 s in");
+    assert!((mixer.time(0).unwrap() - 0.1).abs() < 1e-5);
 }

@@ -76,9 +76,9 @@ impl<'d> Scenario<'d> {
             .map(|i| {
                 let mut instance = Instance::new(doc);
                 let mixer = instance.mixer_mut();
-                mixer.set(0, walk, looping);
+                mixer.set(doc, 0, walk, looping);
                 if layers.wave {
-                    mixer.set(1, wave, looping);
+                    mixer.set(doc, 1, wave, looping);
                     mixer.set_mask(1, Some(bone_mask(doc, &[arm], true)));
                 }
                 let offset = (i as u32).wrapping_mul(37) % STAGGER_FRAMES;
@@ -126,7 +126,7 @@ impl<'d> Scenario<'d> {
             actor.frame = 0;
             actor.running = !actor.running;
             let next = if actor.running { run } else { walk };
-            actor.instance.mixer_mut().set(0, next, PlayOptions { mix, ..PlayOptions::default() });
+            actor.instance.mixer_mut().set(doc, 0, next, PlayOptions { mix, ..PlayOptions::default() });
         }
         actor.instance.advance(doc, DT);
         // A game loop consumes the events it is given; the mixer keeps them until then.

@@ -110,11 +110,11 @@ fn mixer_set_does_not_allocate_once_the_layer_exists() {
     let run = Source::Animation(doc.animation_index("run").expect("run"));
     let mut instance = gelenk_pose::Instance::new(&doc);
     let mixer = instance.mixer_mut();
-    mixer.set(0, walk, PlayOptions::default());
+    mixer.set(&doc, 0, walk, PlayOptions::default());
     let n = allocations_in(|| {
         for i in 0..100 {
             let source = if i % 2 == 0 { run } else { walk };
-            mixer.set(0, source, PlayOptions { mix: 0.3, ..PlayOptions::default() });
+            mixer.set(&doc, 0, source, PlayOptions { mix: 0.3, ..PlayOptions::default() });
             mixer.advance(&doc, 1.0 / 60.0);
         }
     });

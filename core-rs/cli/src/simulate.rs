@@ -99,7 +99,7 @@ pub fn simulate(doc: &Document, scenario: &Scenario) -> Result<Value, String> {
         match step {
             Step::Set { layer, name, looping, mix, speed, start, end } => {
                 let options = PlayOptions { looping: *looping, mix: *mix, speed: *speed, start: *start, end: *end };
-                mixer.set(*layer, source(name)?, options);
+                mixer.set(doc, *layer, source(name)?, options);
             }
             Step::Add { layer, name, looping, mix, delay } => {
                 let options = PlayOptions { looping: *looping, mix: *mix, ..PlayOptions::default() };

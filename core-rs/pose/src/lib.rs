@@ -58,7 +58,7 @@ impl Instance {
         match find_source(doc, name) {
             Some(source) => {
                 let options = PlayOptions { looping, ..PlayOptions::default() };
-                self.mixer.set(0, source, options);
+                self.mixer.set(doc, 0, source, options);
                 true
             }
             None => false,

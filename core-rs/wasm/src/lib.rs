@@ -162,7 +162,7 @@ impl Character {
         check_layer(layer)?;
         let source = self.source(name)?;
         let options = PlayOptions { looping, mix, speed, start: start.unwrap_or(0.0), end };
-        self.instance.mixer_mut().set(layer, source, options);
+        self.instance.mixer_mut().set(&self.doc, layer, source, options);
         Ok(())
     }
 
