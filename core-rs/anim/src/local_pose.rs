@@ -1,7 +1,7 @@
 //! The local (parent-relative) pose of one instance: what timelines and the mixer write.
 
-use crate::sample::{lerp, lerp_angle, sample, sample_angles, sample_rotation, Interpolate};
-use gelenk_model::{Animation, Document, Transform};
+use crate::sample::{lerp, lerp_angle, sample, Interpolate};
+use gelenk_model::{Animation, Document, Property, Segment, Transform};
 
 /// A slot's animated state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,29 +113,35 @@ pub fn lerp_transform(a: &Transform, b: &Transform, x: f32) -> Transform {
 /// the bones in `mask`: bone keys are offsets from the setup pose (rotation, translation
 /// and shear add, scale multiplies); slot keys and draw order set absolute values.
 pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &mut LocalPose, mask: Mask<'_>) {
-    for timeline in &animation.bones {
-        let i = timeline.bone;
-        if !mask.has(i) {
-            continue;
-        }
-        let (Some(setup), Some(bone)) = (doc.bones.get(i), pose.bones.get_mut(i)) else {
-            continue;
-        };
-        let setup = &setup.setup;
-        if let Some(r) = sample_rotation(&timeline.rotate, time) {
-            bone.rotation = setup.rotation + r;
-        }
-        if let Some([x, y]) = sample(&timeline.translate, time) {
-            bone.x = setup.x + x;
-            bone.y = setup.y + y;
-        }
-        if let Some([x, y]) = sample(&timeline.scale, time) {
-            bone.scale_x = setup.scale_x * x;
-            bone.scale_y = setup.scale_y * y;
-        }
-        if let Some([x, y]) = sample_angles(&timeline.shear, time) {
-            bone.shear_x = setup.shear_x + x;
-            bone.shear_y = setup.shear_y + y;
+    let channels = &animation.bones;
+    let at = channels.at(time);
+    // One loop per property, so that the loop body does not branch on it.
+    for (property, range) in channels.groups() {
+        for index in range {
+            let i = channels.channels[index].bone;
+            if !mask.has(i) {
+                continue;
+            }
+            let (Some(setup), Some(bone)) = (doc.bones.get(i), pose.bones.get_mut(i)) else {
+                continue;
+            };
+            let setup = &setup.setup;
+            let Segment { a, b, x } = channels.segment(&at, index);
+            match property {
+                Property::Rotate => bone.rotation = setup.rotation + lerp_angle(a[0], b[0], x),
+                Property::Translate => {
+                    bone.x = setup.x + lerp(a[0], b[0], x);
+                    bone.y = setup.y + lerp(a[1], b[1], x);
+                }
+                Property::Scale => {
+                    bone.scale_x = setup.scale_x * lerp(a[0], b[0], x);
+                    bone.scale_y = setup.scale_y * lerp(a[1], b[1], x);
+                }
+                Property::Shear => {
+                    bone.shear_x = setup.shear_x + lerp_angle(a[0], b[0], x);
+                    bone.shear_y = setup.shear_y + lerp_angle(a[1], b[1], x);
+                }
+            }
         }
     }
     for timeline in &animation.slots {

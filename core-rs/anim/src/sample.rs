@@ -97,17 +97,6 @@ pub fn sample<V: Interpolate>(keys: &[Key<V>], time: f32) -> Option<V> {
     segment(keys, time).map(|(a, b, x)| V::interpolate(a.value, b.value, x))
 }
 
-/// A pair of angles (shear X and Y) at `time`, each turning the short way.
-#[inline]
-pub fn sample_angles(keys: &[Key<[f32; 2]>], time: f32) -> Option<[f32; 2]> {
-    segment(keys, time).map(|(a, b, x)| [lerp_angle(a.value[0], b.value[0], x), lerp_angle(a.value[1], b.value[1], x)])
-}
-
-/// A rotation timeline at `time`, turning the short way between neighbouring keys.
-pub fn sample_rotation(keys: &[Key<f32>], time: f32) -> Option<f32> {
-    segment(keys, time).map(|(a, b, x)| lerp_angle(a.value, b.value, x))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,13 +133,12 @@ mod tests {
 
         #[test]
         fn rotation_turns_along_the_shorter_arc(a in -720.0f32..720.0, b in -720.0f32..720.0, x in 0.0f32..=1.0) {
-            let keys = [Key { time: 0.0, value: a, curve: Curve::Linear }, Key { time: 1.0, value: b, curve: Curve::Linear }];
-            let r = sample_rotation(&keys, x).unwrap();
+            let r = lerp_angle(a, b, x);
             let arc = wrap_degrees(b - a);
             // The angle travelled so far is the fraction x of the shorter arc, never more than 180°.
             prop_assert!(arc.abs() <= 180.0);
             prop_assert!((r - (a + arc * x)).abs() < 1e-2);
-            prop_assert!(wrap_degrees(sample_rotation(&keys, 1.0).unwrap() - b).abs() < 1e-3);
+            prop_assert!(wrap_degrees(lerp_angle(a, b, 1.0) - b).abs() < 1e-3);
         }
     }
 
@@ -187,8 +175,7 @@ mod tests {
 
     #[test]
     fn rotation_takes_the_shortest_arc() {
-        let k = keys(&[(0.0, 170.0), (1.0, -170.0)]);
-        let quarter = sample_rotation(&k, 0.25).unwrap();
+        let quarter = lerp_angle(170.0, -170.0, 0.25);
         assert!((quarter - 175.0).abs() < 1e-4, "{quarter}");
     }
 }

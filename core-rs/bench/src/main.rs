@@ -105,14 +105,14 @@ fn bench() -> Result<Value, String> {
         Layers { crossfade: false, wave: false },
     ];
     let breakdowns = variants.iter().map(|&l| breakdown(&doc, 100, l)).collect::<Result<Vec<_>, _>>()?;
-    let timelines: usize = doc.animations.iter().map(|a| a.bones.len() + a.slots.len()).sum();
+    let channels: usize = doc.animations.iter().map(|a| a.bones.channels.len() + a.slots.len()).sum();
     Ok(json!({
         "profile": if cfg!(debug_assertions) { "debug" } else { "optimized" },
         "rig": {
             "bones": doc.bones.len(),
             "slots": doc.slots.len(),
             "animations": doc.animations.len(),
-            "timelines": timelines,
+            "channels": channels,
         },
         "scenario": {
             "dt": DT,

@@ -399,6 +399,7 @@ pub fn production_document() -> Document {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use gelenk_model::Property;
 
     #[test]
     fn the_packed_rig_loads_at_production_scale() {
@@ -411,13 +412,13 @@ mod tests {
             assert!(doc.setup_attachment(i).is_some(), "slot {i} shows its region");
         }
         for anim in &doc.animations {
-            let rotated = anim.bones.iter().filter(|t| !t.rotate.is_empty()).count();
+            let channels = &anim.bones.channels;
+            let rotated = channels.iter().filter(|c| c.property == Property::Rotate).count();
             assert!(rotated * 10 >= doc.bones.len() * 7, "{}: {rotated} rotate timelines", anim.name);
-            assert!(anim.bones.iter().any(|t| !t.translate.is_empty()), "{}", anim.name);
-            for t in &anim.bones {
-                for len in [t.rotate.len(), t.translate.len(), t.scale.len()] {
-                    assert!(len == 0 || (4..=20).contains(&len), "{}: {len} keys", anim.name);
-                }
+            assert!(channels.iter().any(|c| c.property == Property::Translate), "{}", anim.name);
+            for c in channels {
+                let len = anim.bones.keys(c).count();
+                assert!((4..=20).contains(&len), "{}: {len} keys", anim.name);
             }
         }
     }

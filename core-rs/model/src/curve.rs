@@ -46,6 +46,9 @@ struct Cubic {
 }
 
 impl Cubic {
+    /// The identity, p(s) = s.
+    const LINEAR: Self = Self { a: 0.0, b: 0.0, c: 1.0 };
+
     fn new(p1: f32, p2: f32) -> Self {
         let c = 3.0 * p1;
         let b = 3.0 * (p2 - p1) - c;
@@ -59,61 +62,88 @@ impl Cubic {
     fn slope(&self, s: f32) -> f32 {
         (3.0 * self.a * s + 2.0 * self.b) * s + self.c
     }
-}
 
-/// A CSS-style cubic Bézier from (0, 0) to (1, 1) through (x1, y1) and (x2, y2), with
-/// x1, x2 in [0, 1] so that time runs forwards (y may overshoot).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Bezier {
-    x: Cubic,
-    y: Cubic,
-    control: [f32; 4],
-    /// The parameter s at x = i / GUESSES, for i in 0..=GUESSES: a close first guess so
-    /// that the solve per frame usually takes one Newton step or none.
-    guesses: [f32; GUESSES + 1],
+    /// The smallest slope over [0, 1] (at an end, or where the slope turns).
+    fn min_slope(&self) -> f32 {
+        let mut min = self.slope(0.0).min(self.slope(1.0));
+        if self.a != 0.0 {
+            let turn = -self.b / (3.0 * self.a);
+            if (0.0..=1.0).contains(&turn) {
+                min = min.min(self.slope(turn));
+            }
+        }
+        min
+    }
 }
 
 /// Intervals of the first-guess table.
 const GUESSES: usize = 16;
 
-impl Bezier {
-    pub fn new(x1: f32, y1: f32, x2: f32, y2: f32) -> Self {
-        let mut b = Self {
-            x: Cubic::new(x1, x2),
-            y: Cubic::new(y1, y2),
-            control: [x1, y1, x2, y2],
-            guesses: [0.0; GUESSES + 1],
-        };
+/// Below this slope of x(s) somewhere, a shape solves for s carefully (Newton steps from
+/// the table might not converge); at or above, two steps always reach 1e-6.
+const STEADY_SLOPE: f32 = 0.5;
+
+/// Any curve in the form sampled every frame: the value fraction y and the time fraction x
+/// as cubics in a parameter s. Linear, smoothstep and stepped are shapes too (x(s) = s), so
+/// that sampling runs one path for every key, without a jump table a CPU would mispredict.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shape {
+    x: Cubic,
+    y: Cubic,
+    /// The parameter s at x = i / GUESSES, for i in 0..=GUESSES.
+    guesses: [f32; GUESSES + 1],
+    /// x(s) = s: the parameter is the time fraction (linear, stepped, smoothstep and
+    /// Béziers with x1 = 1/3, x2 = 2/3); most keys, and no solve.
+    linear_time: bool,
+    /// x(s) is steep enough everywhere for a fixed number of Newton steps.
+    steady: bool,
+}
+
+impl Shape {
+    fn new(x: Cubic, y: Cubic) -> Self {
+        let mut shape = Self { x, y, guesses: [0.0; GUESSES + 1], linear_time: x == Cubic::LINEAR, steady: false };
         for i in 0..=GUESSES {
-            b.guesses[i] = b.solve(i as f32 / GUESSES as f32, i as f32 / GUESSES as f32);
+            let at = i as f32 / GUESSES as f32;
+            shape.guesses[i] = shape.solve(at, at);
         }
-        b
+        shape.steady = x.min_slope() >= STEADY_SLOPE;
+        shape
     }
 
-    /// `[x1, y1, x2, y2]`.
-    pub fn control_points(&self) -> [f32; 4] {
-        self.control
+    /// The shape of `curve`. Stepped is 0 everywhere before the next key (at x = 1 the
+    /// next key holds, so callers sample it there, not this shape).
+    pub fn of(curve: &Curve) -> Self {
+        match curve {
+            Curve::Linear => Self::new(Cubic::LINEAR, Cubic::LINEAR),
+            Curve::Stepped => Self::new(Cubic::LINEAR, Cubic { a: 0.0, b: 0.0, c: 0.0 }),
+            Curve::Smoothstep => Self::new(Cubic::LINEAR, Cubic { a: -2.0, b: 3.0, c: 0.0 }),
+            Curve::Bezier(b) => b.shape,
+        }
     }
 
-    /// y at time fraction `x`.
-    pub fn ease(&self, x: f32) -> f32 {
+    /// y at time fraction `x` in [0, 1].
+    #[inline]
+    pub fn at(&self, x: f32) -> f32 {
         self.y.at(self.parameter(x))
     }
 
-    /// The curve parameter s where the time coordinate x(s) equals `x` (Newton's method,
-    /// bisection where the slope is flat). x(s) is monotone because x1, x2 lie in [0, 1];
-    /// the result is within 1e-6 in x, far inside the 1e-4 the format promises.
+    /// The curve parameter s where the time coordinate x(s) equals `x`: a first guess from
+    /// the table, then Newton's method; x(s) is monotone because x1, x2 lie in [0, 1]. The
+    /// result is within 1e-6 in x, far inside the 1e-4 the format promises.
+    #[inline]
     pub fn parameter(&self, x: f32) -> f32 {
-        if x <= 0.0 {
-            return 0.0;
-        }
-        if x >= 1.0 {
-            return 1.0;
+        let x = x.clamp(0.0, 1.0);
+        if self.linear_time {
+            return x;
         }
         let at = x * GUESSES as f32;
         let i = (at as usize).min(GUESSES - 1);
         let guess = self.guesses[i] + (self.guesses[i + 1] - self.guesses[i]) * (at - i as f32);
-        self.solve(x, guess)
+        if !self.steady {
+            return self.solve(x, guess);
+        }
+        let step = |s: f32| (s - (self.x.at(s) - x) / self.x.slope(s)).clamp(0.0, 1.0);
+        step(step(guess))
     }
 
     /// Newton's method from `s`, then bisection if the slope is too flat to converge.
@@ -153,6 +183,43 @@ impl Bezier {
     }
 }
 
+/// A CSS-style cubic Bézier from (0, 0) to (1, 1) through (x1, y1) and (x2, y2), with
+/// x1, x2 in [0, 1] so that time runs forwards (y may overshoot).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bezier {
+    control: [f32; 4],
+    shape: Shape,
+}
+
+impl Bezier {
+    pub fn new(x1: f32, y1: f32, x2: f32, y2: f32) -> Self {
+        Self { control: [x1, y1, x2, y2], shape: Shape::new(Cubic::new(x1, x2), Cubic::new(y1, y2)) }
+    }
+
+    /// `[x1, y1, x2, y2]`.
+    pub fn control_points(&self) -> [f32; 4] {
+        self.control
+    }
+
+    /// y at time fraction `x`.
+    pub fn ease(&self, x: f32) -> f32 {
+        if x >= 1.0 {
+            return 1.0;
+        }
+        self.shape.at(x)
+    }
+
+    /// The curve parameter s where the time coordinate equals `x`.
+    pub fn parameter(&self, x: f32) -> f32 {
+        self.shape.parameter(x)
+    }
+
+    /// The time coordinate at parameter `s` (for tests of the solver).
+    pub fn time_at(&self, s: f32) -> f32 {
+        self.shape.time_at(s)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -170,6 +237,13 @@ mod tests {
             prop_assert!((b.time_at(s_lo) - lo).abs() < 1e-4);
             prop_assert!((b.time_at(s_hi) - hi).abs() < 1e-4);
         }
+
+        #[test]
+        fn every_shape_solves_time_to_1e_6(x1 in 0.0f32..=1.0, x2 in 0.0f32..=1.0, x in 0.0f32..=1.0) {
+            let shape = Shape::of(&Curve::bezier(x1, 0.0, x2, 1.0));
+            let s = shape.parameter(x);
+            prop_assert!((shape.time_at(s) - x).abs() < 1e-6, "x1 {} x2 {} steady {}: x({}) = {} for {}", x1, x2, shape.steady, s, shape.time_at(s), x);
+        }
     }
 
     #[test]
@@ -180,6 +254,17 @@ mod tests {
             assert!((c.ease(1.0) - 1.0).abs() < 1e-6, "{c:?}");
         }
         assert_eq!(Curve::Stepped.ease(0.999), 0.0);
+    }
+
+    #[test]
+    fn named_curves_have_shapes_that_agree_before_the_next_key() {
+        for curve in [Curve::Linear, Curve::Stepped, Curve::Smoothstep, Curve::bezier(0.3, -0.2, 0.6, 1.3)] {
+            let shape = Shape::of(&curve);
+            for i in 0..100 {
+                let x = i as f32 / 100.0;
+                assert!((shape.at(x) - curve.ease(x)).abs() < 1e-6, "{curve:?} at {x}");
+            }
+        }
     }
 
     #[test]

@@ -1,7 +1,7 @@
 use crate::container::{pack, tag_name, unpack, Chunk};
 use crate::file::{FileDocument, Inherit};
 use crate::validate::Validator;
-use crate::{Curve, ImageAsset, LoadError, FORMAT_VERSION};
+use crate::{BoneChannels, Curve, ImageAsset, LoadError, FORMAT_VERSION};
 use std::collections::BTreeMap;
 
 pub use crate::file::BlendMode;
@@ -80,19 +80,6 @@ pub struct Key<V> {
     pub curve: Curve,
 }
 
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct BoneTimeline {
-    pub bone: usize,
-    /// Degrees added to the setup rotation.
-    pub rotate: Vec<Key<f32>>,
-    /// Units added to the setup position.
-    pub translate: Vec<Key<[f32; 2]>>,
-    /// Factors multiplying the setup scale.
-    pub scale: Vec<Key<[f32; 2]>>,
-    /// Degrees added to the setup shear.
-    pub shear: Vec<Key<[f32; 2]>>,
-}
-
 #[derive(Debug, Clone, PartialEq)]
 pub struct AttachmentKey {
     pub time: f32,
@@ -137,7 +124,8 @@ pub struct EventKey {
 pub struct Animation {
     pub name: String,
     pub duration: f32,
-    pub bones: Vec<BoneTimeline>,
+    /// Bone keys, in their sampling form.
+    pub bones: BoneChannels,
     pub slots: Vec<SlotTimeline>,
     pub draw_order: Vec<DrawOrderKey>,
     pub events: Vec<EventKey>,

@@ -5,6 +5,7 @@
 //! each other by name, as artists read them), and [`Document`] is the validated,
 //! index-resolved form every other crate works with.
 
+mod channels;
 mod container;
 mod curve;
 mod document;
@@ -13,8 +14,9 @@ pub mod file;
 mod image_asset;
 mod validate;
 
+pub use channels::{BoneChannels, Channel, Property, Segment};
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
-pub use curve::{Bezier, Curve};
+pub use curve::{Bezier, Curve, Shape};
 pub use document::*;
 pub use error::LoadError;
 pub use file::Inherit;

@@ -3,7 +3,7 @@
 
 use crate::document::*;
 use crate::file::{CurveName, FileAttachment, FileColorKey, FileCurve, FileDocument, FileValueKey, FileVectorKey};
-use crate::{Curve, ImageAsset, LoadError};
+use crate::{BoneChannels, Curve, ImageAsset, LoadError, Property};
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Display;
 
@@ -375,21 +375,24 @@ impl<'a> Validator<'a> {
         skins: &[Skin],
     ) -> Animation {
         let base = format!("animations.{}", anim.name);
-        let mut bones = Vec::with_capacity(anim.bones.len());
+        let mut bones = BoneChannels::default();
         for (bone_name, t) in &anim.bones {
             let path = format!("{base}.bones.{bone_name}");
             let Some(&bone) = bone_index.get(bone_name.as_str()) else {
                 self.problem(path, "no bone has this name");
                 continue;
             };
-            bones.push(BoneTimeline {
-                bone,
-                rotate: self.value_keys(&format!("{path}.rotate"), &t.rotate),
-                translate: self.vector_keys(&format!("{path}.translate"), &t.translate),
-                scale: self.vector_keys(&format!("{path}.scale"), &t.scale),
-                shear: self.vector_keys(&format!("{path}.shear"), &t.shear),
-            });
+            let rotate: Vec<Key<[f32; 2]>> = self
+                .value_keys(&format!("{path}.rotate"), &t.rotate)
+                .into_iter()
+                .map(|k| Key { time: k.time, value: [k.value, 0.0], curve: k.curve })
+                .collect();
+            bones.push(bone, Property::Rotate, &rotate);
+            bones.push(bone, Property::Translate, &self.vector_keys(&format!("{path}.translate"), &t.translate));
+            bones.push(bone, Property::Scale, &self.vector_keys(&format!("{path}.scale"), &t.scale));
+            bones.push(bone, Property::Shear, &self.vector_keys(&format!("{path}.shear"), &t.shear));
         }
+        bones.finish();
         let mut slots = Vec::with_capacity(anim.slots.len());
         for (slot_name, t) in &anim.slots {
             let path = format!("{base}.slots.{slot_name}");
@@ -465,9 +468,7 @@ impl<'a> Validator<'a> {
             self.problem(&base, format!("the document has more than {MAX_KEYS} keys"));
         }
         let last_key =
-            bones
-                .iter()
-                .flat_map(|t| [last_time(&t.rotate), last_time(&t.translate), last_time(&t.scale), last_time(&t.shear)])
+            std::iter::once(bones.last_time())
                 .chain(slots.iter().flat_map(|t| {
                     [last_time(&t.color), last_time(&t.dark), t.attachment.last().map_or(0.0, |k| k.time)]
                 }))

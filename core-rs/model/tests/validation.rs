@@ -1,7 +1,7 @@
 //! A document with mistakes is refused with every problem named, each with a path to it.
 
 use gelenk_model::file::FileDocument;
-use gelenk_model::{Curve, Document, LoadError};
+use gelenk_model::{Curve, Document, LoadError, Property, Shape};
 
 /// Validates a document given as JSON (without images).
 fn load(json: &str) -> Result<Document, LoadError> {
@@ -81,11 +81,13 @@ fn keys_out_of_order_are_sorted_and_curves_are_read() {
                 {"time":2,"value":0,"curve":"smoothstep"}]}}}]}"#,
     )
     .unwrap();
-    let keys = &d.animations[0].bones[0].rotate;
-    assert_eq!(keys.iter().map(|k| k.time).collect::<Vec<_>>(), [0.0, 1.0, 2.0]);
-    assert_eq!(keys[0].curve, Curve::bezier(0.25, 0.1, 0.25, 1.0));
-    assert_eq!(keys[1].curve, Curve::Stepped);
-    assert_eq!(keys[2].curve, Curve::Smoothstep);
+    let bones = &d.animations[0].bones;
+    let keys: Vec<_> = bones.keys(&bones.channels[0]).collect();
+    assert_eq!(bones.channels[0].property, Property::Rotate);
+    assert_eq!(keys.iter().map(|k| k.0).collect::<Vec<_>>(), [0.0, 1.0, 2.0]);
+    assert_eq!(*keys[0].2, Shape::of(&Curve::bezier(0.25, 0.1, 0.25, 1.0)));
+    assert_eq!(*keys[1].2, Shape::of(&Curve::Stepped));
+    assert_eq!(*keys[2].2, Shape::of(&Curve::Smoothstep));
     assert_eq!(d.animations[0].duration, 2.0, "duration defaults to the last key");
 }
 

@@ -2,7 +2,8 @@ use gelenk_model::Transform;
 
 /// A bone's world transform: maps a point (px, py) in the bone's space to
 /// (a·px + b·py + x, c·px + d·py + y) in world space (y-up).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Affine {
     pub a: f32,
     pub b: f32,
@@ -22,12 +23,13 @@ pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
     let x2 = x * x;
     let sin = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
     let cos = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0))));
-    match (quarters as i64).rem_euclid(4) {
-        0 => (sin, cos),
-        1 => (cos, -sin),
-        2 => (-sin, -cos),
-        _ => (-cos, sin),
-    }
+    // Quarter turns by selects, not a jump (the quadrant of animated angles is
+    // unpredictable): odd quarters swap (sin, cos) → (cos, −sin), the second half-turn
+    // negates both.
+    let q = (quarters as i64).rem_euclid(4);
+    let (s, c) = if q & 1 == 1 { (cos, -sin) } else { (sin, cos) };
+    let sign = if q & 2 == 2 { -1.0 } else { 1.0 };
+    (s * sign, c * sign)
 }
 
 impl Affine {

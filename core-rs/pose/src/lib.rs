@@ -23,7 +23,6 @@ pub struct Instance {
     mixer: Mixer,
     local: LocalPose,
     world: Vec<Affine>,
-    world_buffer: Vec<f32>,
     skin: Option<usize>,
 }
 
@@ -33,7 +32,6 @@ impl Instance {
             mixer: Mixer::new(doc),
             local: LocalPose::setup(doc),
             world: vec![Affine::IDENTITY; doc.bones.len()],
-            world_buffer: vec![0.0; doc.bones.len() * WORLD_STRIDE],
             skin: None,
         };
         instance.update(doc);
@@ -106,10 +104,7 @@ impl Instance {
             // Validated numbers keep every pose finite in practice; a pathological chain
             // (many huge scales) would overflow, and then the bone collapses instead of
             // spreading NaN to the renderer and to callers.
-            let w = if w.is_finite() { w } else { Affine { a: 0.0, b: 0.0, c: 0.0, d: 0.0, x: 0.0, y: 0.0 } };
-            self.world[i] = w;
-            self.world_buffer[i * WORLD_STRIDE..(i + 1) * WORLD_STRIDE]
-                .copy_from_slice(&[w.a, w.b, w.c, w.d, w.x, w.y]);
+            self.world[i] = if w.is_finite() { w } else { bytemuck::Zeroable::zeroed() };
         }
     }
 
@@ -123,7 +118,7 @@ impl Instance {
 
     /// World transforms as flat floats, [`WORLD_STRIDE`] per bone in document order.
     pub fn world_buffer(&self) -> &[f32] {
-        &self.world_buffer
+        bytemuck::cast_slice(&self.world)
     }
 
     /// Where a bone's origin is in the world (e.g. to attach a prop to a hand).
