@@ -1,7 +1,7 @@
 //! The local (parent-relative) pose of one instance: what timelines and the mixer write.
 
 use crate::sample::{lerp, lerp_angle, sample, Interpolate};
-use gelenk_model::{Animation, Document, Property, Segment, Transform};
+use gelenk_model::{Animation, DeformTimeline, Document, Property, Segment, Transform};
 
 /// A slot's animated state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,6 +20,9 @@ pub struct LocalPose {
     pub slots: Vec<SlotPose>,
     /// Slot indices, back to front.
     pub draw_order: Vec<usize>,
+    /// Mesh vertex offsets of every deform target (see `Document::deform_targets`);
+    /// zero in the setup pose.
+    pub deform: Vec<[f32; 2]>,
 }
 
 impl LocalPose {
@@ -32,6 +35,7 @@ impl LocalPose {
                 .map(|s| SlotPose { color: s.color, dark: s.dark.unwrap_or([0.0; 3]), attachment: s.attachment })
                 .collect(),
             draw_order: (0..doc.slots.len()).collect(),
+            deform: vec![[0.0; 2]; doc.deform_len()],
         }
     }
 
@@ -40,19 +44,13 @@ impl LocalPose {
         self.bones.clone_from(&other.bones);
         self.slots.clone_from(&other.slots);
         self.draw_order.clone_from(&other.draw_order);
+        self.deform.clone_from(&other.deform);
     }
 
     /// Moves towards `other` by `x` (0: unchanged, 1: `other`) for the bones in `mask`,
     /// and, when `slots` says that slot state may differ, for their slots (attachments and
     /// draw order switch at the halfway point).
-    pub fn mix_towards(
-        &mut self,
-        other: &LocalPose,
-        x: f32,
-        mask: Mask<'_>,
-        slots: bool,
-        slot_bones: impl Fn(usize) -> usize,
-    ) {
+    pub fn mix_towards(&mut self, other: &LocalPose, x: f32, mask: Mask<'_>, slots: bool, doc: &Document) {
         match mask.0 {
             None => {
                 for (a, b) in self.bones.iter_mut().zip(&other.bones) {
@@ -68,8 +66,9 @@ impl LocalPose {
         if !slots {
             return;
         }
+        let slot_bone = |slot: usize| doc.slots.get(slot).map_or(0, |s| s.bone);
         for (i, (a, b)) in self.slots.iter_mut().zip(&other.slots).enumerate() {
-            if mask.has(slot_bones(i)) {
+            if mask.has(slot_bone(i)) {
                 a.color = Interpolate::interpolate(a.color, b.color, x);
                 a.dark = Interpolate::interpolate(a.dark, b.dark, x);
                 if x >= 0.5 {
@@ -79,6 +78,12 @@ impl LocalPose {
         }
         if x >= 0.5 && mask.is_all() {
             self.draw_order.clone_from(&other.draw_order);
+        }
+        for target in doc.deform_targets.iter().filter(|t| mask.has(slot_bone(t.slot))) {
+            let range = target.start..target.start + target.len;
+            for (a, b) in self.deform[range.clone()].iter_mut().zip(&other.deform[range]) {
+                *a = Interpolate::interpolate(*a, *b, x);
+            }
         }
     }
 }
@@ -163,6 +168,9 @@ pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &
             state.attachment = keys[k].name;
         }
     }
+    for timeline in &animation.deform {
+        apply_deform(doc, timeline, time, pose, mask);
+    }
     let keys = &animation.draw_order;
     if mask.is_all() {
         if let Some(k) = crate::sample::key_at(keys.len(), |i| keys[i].time, time) {
@@ -174,5 +182,33 @@ pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &
                 }
             }
         }
+    }
+}
+
+/// Writes a deform timeline's offsets at `time` into the pose's deform buffer.
+fn apply_deform(doc: &Document, timeline: &DeformTimeline, time: f32, pose: &mut LocalPose, mask: Mask<'_>) {
+    let Some(target) = doc.deform_targets.get(timeline.target) else {
+        return;
+    };
+    if !doc.slots.get(target.slot).is_some_and(|s| mask.has(s.bone)) {
+        return;
+    }
+    let keys = &timeline.keys;
+    let Some(out) = pose.deform.get_mut(target.start..target.start + target.len) else {
+        return;
+    };
+    let (a, b, x) = match crate::sample::key_at(keys.len(), |i| keys[i].time, time) {
+        None => (0, 0, 0.0),
+        Some(i) if i + 1 < keys.len() => {
+            let (a, b) = (&keys[i], &keys[i + 1]);
+            (i, i + 1, a.curve.ease((time - a.time) / (b.time - a.time)))
+        }
+        Some(i) => (i, i, 0.0),
+    };
+    let (Some(a), Some(b)) = (keys.get(a), keys.get(b)) else {
+        return;
+    };
+    for (o, (a, b)) in out.iter_mut().zip(a.offsets.iter().zip(&b.offsets)) {
+        *o = Interpolate::interpolate(*a, *b, x);
     }
 }

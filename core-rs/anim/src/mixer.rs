@@ -107,7 +107,7 @@ struct Scratch {
     weights: Vec<f32>,
     /// The setup pose, copied at the start of every frame.
     setup: LocalPose,
-    /// Per animation: whether it keys slots or draw order (if not, mixing skips slots).
+    /// Per animation: whether it keys slots, deforms or draw order (if not, mixing skips them).
     keys_slots: Vec<bool>,
 }
 
@@ -141,7 +141,11 @@ impl Mixer {
                 base: pose.clone(),
                 setup: pose,
                 weights: vec![0.0; max_points],
-                keys_slots: doc.animations.iter().map(|a| !a.slots.is_empty() || !a.draw_order.is_empty()).collect(),
+                keys_slots: doc
+                    .animations
+                    .iter()
+                    .map(|a| !a.slots.is_empty() || !a.draw_order.is_empty() || !a.deform.is_empty())
+                    .collect(),
             },
         }
     }
@@ -333,7 +337,6 @@ impl Mixer {
     pub fn apply(&mut self, doc: &Document, pose: &mut LocalPose) {
         let s = &mut self.scratch;
         pose.copy_from(&s.setup);
-        let slot_bone = |slot: usize| doc.slots.get(slot).map_or(0, |s| s.bone);
         for layer in &self.layers {
             let Some(current) = &layer.current else {
                 continue;
@@ -362,7 +365,7 @@ impl Mixer {
                         s.result.copy_from(pose);
                         apply_entry(doc, current, &mut s.result, mask);
                         apply_entry(doc, from, pose, mask);
-                        pose.mix_towards(&s.result, m, mask, slots, slot_bone);
+                        pose.mix_towards(&s.result, m, mask, slots, doc);
                     }
                 }
                 continue;
@@ -378,12 +381,12 @@ impl Mixer {
             if let Some(from) = from {
                 s.from.copy_from(&s.base);
                 frame.evaluate(from, &mut s.from, &mut s.point, &mut s.weights);
-                s.result.mix_towards(&s.from, 1.0 - m, mask, slots, slot_bone);
+                s.result.mix_towards(&s.from, 1.0 - m, mask, slots, doc);
             }
             if layer.additive {
                 add_difference(doc, pose, &s.result, layer.weight, mask);
             } else {
-                pose.mix_towards(&s.result, layer.weight.min(1.0), mask, slots, slot_bone);
+                pose.mix_towards(&s.result, layer.weight.min(1.0), mask, slots, doc);
             }
         }
     }
@@ -595,7 +598,6 @@ impl Frame<'_> {
                 let cycle = if entry.options.looping { entry.time.rem_euclid(1.0) } else { entry.time.clamp(0.0, 1.0) };
                 // A running weighted average: after each point, `target` is the blend of
                 // the points so far.
-                let slot_bone = |slot: usize| doc.slots.get(slot).map_or(0, |s| s.bone);
                 let mut total = 0.0;
                 for (bp, &w) in space.points.iter().zip(weights.iter()) {
                     let Some(anim) = doc.animations.get(bp.animation).filter(|_| w > 0.0) else {
@@ -604,7 +606,7 @@ impl Frame<'_> {
                     point.copy_from(self.base);
                     apply_animation(doc, anim, cycle * anim.duration, point, self.mask);
                     total += w;
-                    target.mix_towards(point, w / total, self.mask, self.slots, slot_bone);
+                    target.mix_towards(point, w / total, self.mask, self.slots, doc);
                 }
             }
         }
@@ -625,6 +627,17 @@ fn add_difference(doc: &Document, pose: &mut LocalPose, result: &LocalPose, weig
         p.scale_y += weight * (r.scale_y - s.scale_y);
         p.shear_x += weight * (r.shear_x - s.shear_x);
         p.shear_y += weight * (r.shear_y - s.shear_y);
+    }
+    // The setup shape has no offsets, so the difference is the result's offsets.
+    for target in &doc.deform_targets {
+        if !doc.slots.get(target.slot).is_some_and(|s| mask.has(s.bone)) {
+            continue;
+        }
+        let range = target.start..target.start + target.len;
+        for (p, r) in pose.deform[range.clone()].iter_mut().zip(&result.deform[range]) {
+            p[0] += weight * r[0];
+            p[1] += weight * r[1];
+        }
     }
 }
 

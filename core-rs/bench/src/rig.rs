@@ -328,6 +328,7 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
         duration: Some(duration),
         bones: timelines,
         slots: slot_timelines,
+        deform: BTreeMap::new(),
         draw_order: Vec::new(),
         events: Vec::new(),
     }

@@ -59,9 +59,57 @@ pub struct RegionAttachment {
     pub height: f32,
 }
 
+/// An image drawn as a triangle mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshAttachment {
+    pub image: usize,
+    /// Per vertex, into the image (0–1, y down).
+    pub uvs: Vec<[f32; 2]>,
+    /// Vertex indices, three per triangle.
+    pub triangles: Vec<u32>,
+    /// The first `hull` vertices are the outline (for the editor).
+    pub hull: usize,
+    pub edges: Vec<[u32; 2]>,
+    pub vertices: MeshVertices,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum MeshVertices {
+    /// Positions in the slot bone's space.
+    Unweighted(Vec<[f32; 2]>),
+    /// Bound to bones, moved by linear blend skinning.
+    Weighted(SkinWeights),
+}
+
+/// Per vertex, its influences `starts[v]..starts[v + 1]` in the other arrays (flat, so
+/// skinning streams through memory).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SkinWeights {
+    pub starts: Vec<u32>,
+    pub bones: Vec<u32>,
+    /// The vertex's position in the bone's space at bind time.
+    pub bind: Vec<[f32; 2]>,
+    pub weights: Vec<f32>,
+}
+
+impl MeshAttachment {
+    pub fn vertex_count(&self) -> usize {
+        self.uvs.len()
+    }
+
+    /// How many offsets a deform key holds: one per vertex, or per influence when weighted.
+    pub fn deform_len(&self) -> usize {
+        match &self.vertices {
+            MeshVertices::Unweighted(v) => v.len(),
+            MeshVertices::Weighted(w) => w.bind.len(),
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum Attachment {
     Region(RegionAttachment),
+    Mesh(MeshAttachment),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -93,6 +141,34 @@ pub struct SlotTimeline {
     pub color: Vec<Key<[f32; 4]>>,
     pub dark: Vec<Key<[f32; 3]>>,
     pub attachment: Vec<AttachmentKey>,
+}
+
+/// A mesh that some animation deforms: a slot and attachment name, and where its offsets
+/// live in a pose's deform buffer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeformTarget {
+    pub slot: usize,
+    /// Index into [`Document::attachment_names`].
+    pub attachment: usize,
+    /// Offsets per key (see [`MeshAttachment::deform_len`]).
+    pub len: usize,
+    /// Its offsets are `start..start + len` in [`Document::deform_len`]-sized buffers.
+    pub start: usize,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeformKey {
+    pub time: f32,
+    /// `len` offsets of the target (zeros when the file gives none).
+    pub offsets: Vec<[f32; 2]>,
+    pub curve: Curve,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeformTimeline {
+    /// Index into [`Document::deform_targets`].
+    pub target: usize,
+    pub keys: Vec<DeformKey>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -127,6 +203,7 @@ pub struct Animation {
     /// Bone keys, in their sampling form.
     pub bones: BoneChannels,
     pub slots: Vec<SlotTimeline>,
+    pub deform: Vec<DeformTimeline>,
     pub draw_order: Vec<DrawOrderKey>,
     pub events: Vec<EventKey>,
 }
@@ -166,6 +243,8 @@ pub struct Document {
     pub blend_spaces: Vec<BlendSpace>,
     /// Names of the instance parameters that blend spaces read, each once.
     pub parameters: Vec<String>,
+    /// Every (slot, mesh) that some animation deforms, each once.
+    pub deform_targets: Vec<DeformTarget>,
 }
 
 impl Document {
@@ -259,6 +338,16 @@ impl Document {
     pub fn find_attachment(&self, skin: Option<usize>, slot: usize, name: usize) -> Option<&Attachment> {
         let in_skin = |i: usize| self.skins.get(i)?.attachments.get(slot)?.get(&name);
         skin.and_then(in_skin).or_else(|| in_skin(0))
+    }
+
+    /// Offsets in a pose's deform buffer: all targets' together.
+    pub fn deform_len(&self) -> usize {
+        self.deform_targets.last().map_or(0, |t| t.start + t.len)
+    }
+
+    /// The deform target of a slot's attachment, if an animation deforms it.
+    pub fn deform_target(&self, slot: usize, attachment: usize) -> Option<&DeformTarget> {
+        self.deform_targets.iter().find(|t| t.slot == slot && t.attachment == attachment)
     }
 
     /// The attachment a slot shows in the setup pose with the default skin.

@@ -132,6 +132,40 @@ pub struct FileSkin {
 #[serde(tag = "type", rename_all = "lowercase")]
 pub enum FileAttachment {
     Region(FileRegion),
+    Mesh(FileMesh),
+}
+
+/// An image drawn as a triangle mesh. Per vertex a UV into the image (0–1, y down), and
+/// either a position in the slot bone's space (`vertices`) or bone weights (`weights`):
+/// exactly one of the two.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+pub struct FileMesh {
+    pub image: String,
+    pub uvs: Vec<[f32; 2]>,
+    /// Vertex indices, three per triangle.
+    pub triangles: Vec<[u32; 3]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<[f32; 2]>>,
+    /// Per vertex, 1–4 bones with the vertex's position in each bone's space at bind
+    /// time; the weights of a vertex sum to 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weights: Option<Vec<Vec<FileInfluence>>>,
+    /// The first `hull` vertices are the outline, in order (for the editor).
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub hull: usize,
+    /// Extra edges the editor shows (vertex index pairs).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub edges: Vec<[u32; 2]>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileInfluence {
+    pub bone: String,
+    pub x: f32,
+    pub y: f32,
+    pub weight: f32,
 }
 
 /// An image placed in its bone's space: its centre at (x, y), rotated and scaled.
@@ -188,10 +222,26 @@ pub struct FileAnimation {
     /// Slot name → its timelines.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub slots: BTreeMap<String, FileSlotTimelines>,
+    /// Slot name → mesh attachment name → keyed vertex offsets.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub deform: BTreeMap<String, BTreeMap<String, Vec<FileDeformKey>>>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub draw_order: Vec<FileDrawOrderKey>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub events: Vec<FileEventKey>,
+}
+
+/// Offsets added to a mesh's vertices before skinning: one per vertex of an unweighted
+/// mesh (in the slot bone's space), one per influence of a weighted mesh (in that
+/// influence's bone space, vertex by vertex); empty for none (the setup shape).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileDeformKey {
+    pub time: f32,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub offsets: Vec<[f32; 2]>,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub curve: FileCurve,
 }
 
 /// How a value moves from one key to the next: `"linear"` (default), `"stepped"`,

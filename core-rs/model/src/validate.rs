@@ -2,7 +2,10 @@
 //! path to it (`animations.walk.bones.arm.rotate[3].time: NaN`), not just the first.
 
 use crate::document::*;
-use crate::file::{CurveName, FileAttachment, FileColorKey, FileCurve, FileDocument, FileValueKey, FileVectorKey};
+use crate::file::{
+    CurveName, FileAttachment, FileColorKey, FileCurve, FileDeformKey, FileDocument, FileInfluence, FileMesh,
+    FileValueKey, FileVectorKey,
+};
 use crate::{BoneChannels, Curve, ImageAsset, LoadError, Property};
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Display;
@@ -11,6 +14,9 @@ use std::fmt::Display;
 const MAX_BONES: usize = 10_000;
 const MAX_SLOTS: usize = 10_000;
 const MAX_KEYS: usize = 1_000_000;
+const MAX_MESH_VERTICES: usize = 65_536;
+/// Bones that may move one mesh vertex.
+const MAX_INFLUENCES: usize = 4;
 /// The largest magnitude of any number in a document: far beyond any real rig, and small
 /// enough that interpolating between two such numbers cannot overflow to infinity.
 const MAX_MAGNITUDE: f32 = 1e6;
@@ -24,6 +30,7 @@ pub(crate) struct Validator<'a> {
     keys: usize,
     attachment_names: Vec<String>,
     parameters: Vec<String>,
+    deform_targets: Vec<DeformTarget>,
 }
 
 /// The index of `name` in `names`, adding it when new.
@@ -36,7 +43,15 @@ fn intern(names: &mut Vec<String>, name: &str) -> usize {
 
 impl<'a> Validator<'a> {
     pub fn new(file: &'a FileDocument, images: &'a [ImageAsset]) -> Self {
-        Self { file, images, problems: Vec::new(), keys: 0, attachment_names: Vec::new(), parameters: Vec::new() }
+        Self {
+            file,
+            images,
+            problems: Vec::new(),
+            keys: 0,
+            attachment_names: Vec::new(),
+            parameters: Vec::new(),
+            deform_targets: Vec::new(),
+        }
     }
 
     fn problem(&mut self, path: impl Display, what: impl Display) {
@@ -89,7 +104,7 @@ impl<'a> Validator<'a> {
 
         let bones = self.bones(&bone_index);
         let update_order = self.update_order(&bones);
-        let skins = self.skins(&slot_index, &image_index);
+        let skins = self.skins(&slot_index, &image_index, &bone_index);
         let slots = self.slots(&bone_index, &skins);
         let events = file
             .events
@@ -120,6 +135,7 @@ impl<'a> Validator<'a> {
             animations,
             blend_spaces,
             parameters: self.parameters,
+            deform_targets: self.deform_targets,
         })
     }
 
@@ -258,7 +274,12 @@ impl<'a> Validator<'a> {
             .collect()
     }
 
-    fn skins(&mut self, slot_index: &HashMap<&str, usize>, image_index: &HashMap<&str, usize>) -> Vec<Skin> {
+    fn skins(
+        &mut self,
+        slot_index: &HashMap<&str, usize>,
+        image_index: &HashMap<&str, usize>,
+        bone_index: &HashMap<&str, usize>,
+    ) -> Vec<Skin> {
         let file = self.file;
         let images = self.images;
         file.skins
@@ -272,7 +293,16 @@ impl<'a> Validator<'a> {
                     };
                     for (name, attachment) in entries {
                         let path = format!("skins.{}.attachments.{slot_name}.{name}", skin.name);
-                        let FileAttachment::Region(r) = attachment;
+                        let r = match attachment {
+                            FileAttachment::Region(r) => r,
+                            FileAttachment::Mesh(m) => {
+                                if let Some(mesh) = self.mesh(&path, m, image_index, bone_index) {
+                                    let id = intern(&mut self.attachment_names, name);
+                                    attachments[slot].insert(id, Attachment::Mesh(mesh));
+                                }
+                                continue;
+                            }
+                        };
                         let Some(&image) = image_index.get(r.image.as_str()) else {
                             self.problem(format!("{path}.image"), format!("image '{}' does not exist", r.image));
                             continue;
@@ -295,6 +325,150 @@ impl<'a> Validator<'a> {
                 Skin { name: skin.name.clone(), attachments }
             })
             .collect()
+    }
+
+    /// The deform target of a slot's mesh (registered on first use): the attachment must be
+    /// a mesh in every skin that has it for this slot, with the same number of offsets.
+    fn deform_target(&mut self, path: &str, skins: &[Skin], slot: usize, name: &str) -> Option<usize> {
+        let attachment = self.attachment_name(path.to_owned(), skins, slot, name)?;
+        let mut len = None;
+        for skin in skins {
+            match skin.attachments[slot].get(&attachment) {
+                None => {}
+                Some(Attachment::Mesh(m)) if len.is_none_or(|l| l == m.deform_len()) => len = Some(m.deform_len()),
+                Some(Attachment::Mesh(_)) => {
+                    self.problem(path, "the skins' meshes of this name have different vertex counts");
+                    return None;
+                }
+                Some(_) => {
+                    self.problem(path, "only mesh attachments can be deformed");
+                    return None;
+                }
+            }
+        }
+        let len = len?;
+        let existing = self.deform_targets.iter().position(|t| t.slot == slot && t.attachment == attachment);
+        Some(existing.unwrap_or_else(|| {
+            let start = self.deform_targets.last().map_or(0, |t| t.start + t.len);
+            self.deform_targets.push(DeformTarget { slot, attachment, len, start });
+            self.deform_targets.len() - 1
+        }))
+    }
+
+    fn deform_keys(&mut self, path: &str, keys: &[FileDeformKey], len: usize) -> Vec<DeformKey> {
+        let mut out: Vec<DeformKey> = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| {
+                let path = format!("{path}[{i}]");
+                self.time(path.clone(), k.time);
+                self.finite(format!("{path}.offsets"), k.offsets.as_flattened());
+                let offsets = match k.offsets.len() {
+                    0 => vec![[0.0; 2]; len],
+                    n if n == len => k.offsets.clone(),
+                    n => {
+                        self.problem(format!("{path}.offsets"), format!("{n} offsets; the mesh needs {len} (or none)"));
+                        vec![[0.0; 2]; len]
+                    }
+                };
+                DeformKey { time: k.time, offsets, curve: self.curve(&path, &k.curve) }
+            })
+            .collect();
+        out.sort_by(|a, b| a.time.total_cmp(&b.time));
+        out
+    }
+
+    /// A mesh attachment, or `None` (with problems recorded) when it cannot be used.
+    fn mesh(
+        &mut self,
+        path: &str,
+        m: &FileMesh,
+        image_index: &HashMap<&str, usize>,
+        bone_index: &HashMap<&str, usize>,
+    ) -> Option<MeshAttachment> {
+        let problems = self.problems.len();
+        let image = image_index.get(m.image.as_str()).copied();
+        if image.is_none() {
+            self.problem(format!("{path}.image"), format!("image '{}' does not exist", m.image));
+        }
+        let n = m.uvs.len();
+        if !(3..=MAX_MESH_VERTICES).contains(&n) {
+            self.problem(format!("{path}.uvs"), format!("{n} vertices; a mesh has 3 to {MAX_MESH_VERTICES}"));
+        }
+        self.finite(format!("{path}.uvs"), m.uvs.as_flattened());
+        if m.triangles.is_empty() {
+            self.problem(format!("{path}.triangles"), "a mesh needs at least one triangle");
+        }
+        if let Some((i, t)) = m.triangles.iter().enumerate().find(|(_, t)| t.iter().any(|&v| v as usize >= n)) {
+            self.problem(
+                format!("{path}.triangles[{i}]"),
+                format!("{t:?} refers to a vertex beyond the {n} there are"),
+            );
+        }
+        if let Some((i, e)) = m.edges.iter().enumerate().find(|(_, e)| e.iter().any(|&v| v as usize >= n)) {
+            self.problem(format!("{path}.edges[{i}]"), format!("{e:?} refers to a vertex beyond the {n} there are"));
+        }
+        if m.hull > n {
+            self.problem(format!("{path}.hull"), format!("{} is more than the {n} vertices", m.hull));
+        }
+        let vertices = match (&m.vertices, &m.weights) {
+            (Some(v), None) if v.len() == n => {
+                self.finite(format!("{path}.vertices"), v.as_flattened());
+                MeshVertices::Unweighted(v.clone())
+            }
+            (None, Some(w)) if w.len() == n => MeshVertices::Weighted(self.skin_weights(path, w, bone_index)),
+            (Some(_), Some(_)) | (None, None) => {
+                self.problem(path, "a mesh has either `vertices` or `weights` (exactly one)");
+                return None;
+            }
+            _ => {
+                self.problem(path, format!("`vertices` or `weights` must have one entry per uv ({n})"));
+                return None;
+            }
+        };
+        (self.problems.len() == problems).then(|| MeshAttachment {
+            image: image.unwrap_or(0),
+            uvs: m.uvs.clone(),
+            triangles: m.triangles.as_flattened().to_vec(),
+            hull: m.hull,
+            edges: m.edges.clone(),
+            vertices,
+        })
+    }
+
+    /// Bone weights into the flat skinning form; each vertex's weights are normalised to
+    /// sum to exactly 1 (they must already sum to 1 within 1e-3).
+    fn skin_weights(
+        &mut self,
+        path: &str,
+        weights: &[Vec<FileInfluence>],
+        bone_index: &HashMap<&str, usize>,
+    ) -> SkinWeights {
+        let mut skin = SkinWeights { starts: vec![0], ..SkinWeights::default() };
+        for (v, influences) in weights.iter().enumerate() {
+            let path = format!("{path}.weights[{v}]");
+            if !(1..=MAX_INFLUENCES).contains(&influences.len()) {
+                self.problem(&path, format!("{} bones; a vertex has 1 to {MAX_INFLUENCES}", influences.len()));
+            }
+            let total: f32 = influences.iter().map(|i| i.weight).sum();
+            for (k, i) in influences.iter().enumerate() {
+                self.finite(format!("{path}[{k}]"), &[i.x, i.y, i.weight]);
+                if !(0.0..=1.0).contains(&i.weight) {
+                    self.problem(format!("{path}[{k}].weight"), format!("{}; weights lie in [0, 1]", i.weight));
+                }
+                match bone_index.get(i.bone.as_str()) {
+                    Some(&b) => skin.bones.push(b as u32),
+                    None => self.problem(format!("{path}[{k}].bone"), format!("no bone is named '{}'", i.bone)),
+                }
+                skin.bind.push([i.x, i.y]);
+                skin.weights.push(if total > 0.0 { i.weight / total } else { 0.0 });
+            }
+            if (total - 1.0).abs() > 1e-3 {
+                self.problem(&path, format!("the weights sum to {total}; they must sum to 1"));
+            }
+            skin.starts.push(skin.bind.len() as u32);
+        }
+        skin
     }
 
     fn curve(&mut self, path: &str, curve: &FileCurve) -> Curve {
@@ -479,7 +653,24 @@ impl<'a> Validator<'a> {
         if !duration.is_finite() || duration < 0.0 {
             self.problem(format!("{base}.duration"), format!("{duration}; it must be finite and not negative"));
         }
-        Animation { name: anim.name.clone(), duration, bones, slots, draw_order, events: keyed_events }
+        let mut deform = Vec::new();
+        for (slot_name, meshes) in &anim.deform {
+            let path = format!("{base}.deform.{slot_name}");
+            let Some(&slot) = slot_index.get(slot_name.as_str()) else {
+                self.problem(path, "no slot has this name");
+                continue;
+            };
+            for (name, keys) in meshes {
+                let path = format!("{path}.{name}");
+                if let Some(target) = self.deform_target(&path, skins, slot, name) {
+                    let keys = self.deform_keys(&path, keys, self.deform_targets[target].len);
+                    deform.push(DeformTimeline { target, keys });
+                }
+            }
+        }
+        let last_deform = deform.iter().filter_map(|t| t.keys.last()).map(|k| k.time).fold(0.0f32, f32::max);
+        let duration = if anim.duration.is_none() { duration.max(last_deform) } else { duration };
+        Animation { name: anim.name.clone(), duration, bones, slots, deform, draw_order, events: keyed_events }
     }
 
     fn blend_spaces(&mut self, animation_index: &HashMap<&str, usize>) -> Vec<BlendSpace> {

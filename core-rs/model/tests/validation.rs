@@ -155,3 +155,61 @@ fn huge_numbers_are_refused_before_they_can_overflow_a_pose() {
     assert_eq!(p.len(), 2, "{p:?}");
     assert!(p[0].contains("out of range"), "{p:?}");
 }
+
+/// The problems of a one-slot document with the given mesh attachment (JSON) and deform
+/// keys for it, with a 1×1 image "cloth".
+fn mesh_problems(mesh: &str, deform: &str) -> Vec<String> {
+    let json = format!(
+        r#"{{"format":"gelenk","version":1,"bones":[{{"name":"arm"}}],"images":[{{"name":"cloth"}}],
+            "slots":[{{"name":"sleeve","bone":"arm","attachment":"sleeve"}}],
+            "skins":[{{"name":"default","attachments":{{"sleeve":{{"sleeve":{mesh}}}}}}}],
+            "animations":[{{"name":"a","deform":{{"sleeve":{{"sleeve":{deform}}}}}}}]}}"#
+    );
+    let mut png = Vec::new();
+    image::RgbaImage::new(1, 1).write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png).unwrap();
+    match Document::from_file(serde_json::from_str(&json).expect("test JSON parses"), &[&png]) {
+        Err(LoadError::Invalid(problems)) => problems,
+        other => panic!("expected validation problems, got {other:?}"),
+    }
+}
+
+#[test]
+fn mesh_mistakes_are_named() {
+    let p = mesh_problems(
+        r#"{"type":"mesh","image":"cloth","uvs":[[0,0],[1,0],[0,1]],"triangles":[[0,1,3]],"hull":5,
+            "weights":[[{"bone":"arm","x":0,"y":0,"weight":0.5}],[{"bone":"leg","x":0,"y":0,"weight":1}],
+                       [{"bone":"arm","x":0,"y":0,"weight":2}]]}"#,
+        "[]",
+    );
+    let path = "skins.default.attachments.sleeve.sleeve";
+    assert_eq!(
+        p,
+        [
+            format!("{path}.triangles[0]: [0, 1, 3] refers to a vertex beyond the 3 there are"),
+            format!("{path}.hull: 5 is more than the 3 vertices"),
+            format!("{path}.weights[0]: the weights sum to 0.5; they must sum to 1"),
+            format!("{path}.weights[1][0].bone: no bone is named 'leg'"),
+            format!("{path}.weights[2][0].weight: 2; weights lie in [0, 1]"),
+            format!("{path}.weights[2]: the weights sum to 2; they must sum to 1"),
+            // The broken mesh is left out, so what refers to it is reported too.
+            "slots.sleeve.attachment: attachment 'sleeve' is not in any skin for this slot".into(),
+            "animations.a.deform.sleeve.sleeve: attachment 'sleeve' is not in any skin for this slot".into(),
+        ]
+    );
+    let p = mesh_problems(r#"{"type":"mesh","image":"cloth","uvs":[[0,0],[1,0],[0,1]],"triangles":[[0,1,2]]}"#, "[]");
+    assert!(p.contains(&format!("{path}: a mesh has either `vertices` or `weights` (exactly one)")), "{p:?}");
+}
+
+#[test]
+fn deform_keys_need_one_offset_per_vertex_of_a_mesh() {
+    let mesh = r#"{"type":"mesh","image":"cloth","uvs":[[0,0],[1,0],[0,1]],"triangles":[[0,1,2]],
+                   "vertices":[[0,0],[1,0],[0,1]]}"#;
+    let p = mesh_problems(mesh, r#"[{"time":0,"offsets":[[1,1]]}]"#);
+    assert!(
+        p.contains(&"animations.a.deform.sleeve.sleeve[0].offsets: 1 offsets; the mesh needs 3 (or none)".into()),
+        "{p:?}"
+    );
+    let region = r#"{"type":"region","image":"cloth","width":4,"height":4}"#;
+    let p = mesh_problems(region, r#"[{"time":0}]"#);
+    assert!(p.contains(&"animations.a.deform.sleeve.sleeve: only mesh attachments can be deformed".into()), "{p:?}");
+}

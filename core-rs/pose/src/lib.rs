@@ -6,10 +6,12 @@
 mod affine;
 mod geometry;
 mod query;
+mod skinning;
 
 pub use affine::{sin_cos_degrees, Affine};
 pub use geometry::region_corners;
 pub use query::{content_bounds, pick_bone, pick_slot, pose_bounds};
+pub use skinning::{bind_positions, mesh_vertices, shown, skin_vertices, Shown};
 
 use gelenk_anim::{LocalPose, Mixer, PlayOptions, Source};
 use gelenk_model::{Document, Inherit};

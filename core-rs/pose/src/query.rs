@@ -1,39 +1,31 @@
 //! Queries the editor asks of a posed instance: what is under a point, and how big the
 //! pose is.
 
-use crate::{region_corners, Instance};
-use gelenk_model::{Attachment, Document};
+use crate::{shown, Instance};
+use gelenk_model::Document;
 
-/// The visible attachment of a slot in the instance's current pose and skin.
-fn shown(doc: &Document, instance: &Instance, slot: usize) -> Option<[([f32; 2], [f32; 2]); 4]> {
-    let name = instance.local().slots.get(slot)?.attachment?;
-    let bone = instance.world(doc.slots[slot].bone)?;
-    match doc.find_attachment(instance.skin(), slot, name)? {
-        Attachment::Region(region) => Some(region_corners(bone, region)),
-    }
-}
-
-fn inside_quad(quad: &[([f32; 2], [f32; 2]); 4], p: [f32; 2]) -> bool {
-    // Inside a convex quad: on the same side of all four edges.
-    let mut sign = 0.0f32;
-    for i in 0..4 {
-        let (a, b) = (quad[i].0, quad[(i + 1) % 4].0);
-        let cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
-        if cross != 0.0 {
-            if sign != 0.0 && cross.signum() != sign {
-                return false;
-            }
-            sign = cross.signum();
-        }
-    }
-    // A quad collapsed to a point or a line (scaled to 0) covers nothing.
-    sign != 0.0
+/// Whether `p` lies inside one of the triangles (either winding; degenerate ones cover
+/// nothing).
+fn inside_triangles(vertices: &[[f32; 2]], triangles: &[u32], p: [f32; 2]) -> bool {
+    let cross = |a: [f32; 2], b: [f32; 2]| (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    triangles.chunks_exact(3).any(|t| {
+        let corner = |i: u32| vertices.get(i as usize).copied();
+        let (Some(a), Some(b), Some(c)) = (corner(t[0]), corner(t[1]), corner(t[2])) else {
+            return false;
+        };
+        let (ab, bc, ca) = (cross(a, b), cross(b, c), cross(c, a));
+        let area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        area != 0.0 && ((ab >= 0.0 && bc >= 0.0 && ca >= 0.0) || (ab <= 0.0 && bc <= 0.0 && ca <= 0.0))
+    })
 }
 
 /// The topmost slot whose attachment covers the world point, if any.
 pub fn pick_slot(doc: &Document, instance: &Instance, point: [f32; 2]) -> Option<usize> {
+    let mut vertices = Vec::new();
     let order = &instance.local().draw_order;
-    order.iter().rev().copied().find(|&slot| shown(doc, instance, slot).is_some_and(|quad| inside_quad(&quad, point)))
+    order.iter().rev().copied().find(|&slot| {
+        shown(doc, instance, slot, &mut vertices).is_some_and(|s| inside_triangles(&vertices, s.triangles, point))
+    })
 }
 
 /// The bone whose segment (origin to tip, `length` along its x axis) passes closest to
@@ -61,9 +53,12 @@ pub fn pick_bone(doc: &Document, instance: &Instance, point: [f32; 2], tolerance
 /// `[min_x, min_y, max_x, max_y]` around every visible attachment; `None` when nothing shows.
 pub fn pose_bounds(doc: &Document, instance: &Instance) -> Option<[f32; 4]> {
     let mut b = [f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY];
+    let mut vertices = Vec::new();
     for slot in 0..doc.slots.len() {
-        for (p, _) in shown(doc, instance, slot).into_iter().flatten() {
-            b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
+        if shown(doc, instance, slot, &mut vertices).is_some() {
+            for p in &vertices {
+                b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
+            }
         }
     }
     (b[0] <= b[2]).then_some(b)

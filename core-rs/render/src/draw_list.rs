@@ -1,5 +1,5 @@
-use gelenk_model::{Attachment, BlendMode, Document};
-use gelenk_pose::{region_corners, Instance};
+use gelenk_model::{BlendMode, Document};
+use gelenk_pose::{shown, Instance};
 
 /// One corner of a textured triangle. `color` is a premultiplied RGBA tint.
 #[repr(C)]
@@ -25,6 +25,8 @@ pub struct DrawList {
     pub vertices: Vec<Vertex>,
     pub indices: Vec<u32>,
     pub batches: Vec<Batch>,
+    /// Scratch: one attachment's world vertices.
+    positions: Vec<[f32; 2]>,
 }
 
 impl DrawList {
@@ -38,45 +40,35 @@ impl DrawList {
         self.indices.clear();
         self.batches.clear();
         let pose = instance.local();
+        let mut positions = std::mem::take(&mut self.positions);
         for &slot_index in &pose.draw_order {
             let (Some(slot), Some(state)) = (doc.slots.get(slot_index), pose.slots.get(slot_index)) else {
                 continue;
             };
-            let Some(bone) = instance.world(slot.bone) else {
-                continue;
-            };
-            let Some(attachment) =
-                state.attachment.and_then(|name| doc.find_attachment(instance.skin(), slot_index, name))
-            else {
+            let Some(shown) = shown(doc, instance, slot_index, &mut positions) else {
                 continue;
             };
             // Premultiply the slot's tint, as the textures are.
             let [r, g, b, a] = state.color;
             let color = [r * a, g * a, b * a, a];
-            match attachment {
-                Attachment::Region(region) => {
-                    let base = self.vertices.len() as u32;
-                    for (position, uv) in region_corners(bone, region) {
-                        self.vertices.push(Vertex { position, uv, color });
-                    }
-                    self.push_triangles(
-                        region.image,
-                        slot.blend,
-                        &[base, base + 1, base + 2, base, base + 2, base + 3],
-                    );
-                }
+            let base = self.vertices.len() as u32;
+            for (&position, &uv) in positions.iter().zip(shown.uvs) {
+                self.vertices.push(Vertex { position, uv, color });
             }
+            let first_index = self.indices.len();
+            self.indices.extend(shown.triangles.iter().map(|&i| base + i));
+            self.extend_batch(shown.image, slot.blend, first_index);
         }
+        self.positions = positions;
     }
 
-    /// Appends triangles, extending the last batch when image and blend mode match.
-    fn push_triangles(&mut self, image: usize, blend: BlendMode, indices: &[u32]) {
-        let first_index = self.indices.len() as u32;
-        self.indices.extend_from_slice(indices);
-        let count = indices.len() as u32;
+    /// Counts the indices from `first_index` on into the last batch when image and blend
+    /// mode match, else into a new one.
+    fn extend_batch(&mut self, image: usize, blend: BlendMode, first_index: usize) {
+        let count = (self.indices.len() - first_index) as u32;
         match self.batches.last_mut() {
             Some(b) if b.image == image && b.blend == blend => b.index_count += count,
-            _ => self.batches.push(Batch { image, blend, first_index, index_count: count }),
+            _ => self.batches.push(Batch { image, blend, first_index: first_index as u32, index_count: count }),
         }
     }
 }
