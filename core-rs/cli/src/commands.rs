@@ -7,7 +7,10 @@ use std::path::Path;
 pub const USAGE: &str = "\
 usage:
   gelenk validate FILE.gelenk
-  gelenk pose FILE.gelenk [--animation NAME] [--time SECONDS] [--json]
+  gelenk pose FILE.gelenk [--animation NAME] [--time SECONDS] [--json] [--vertices]
+              (--vertices: every visible slot's world vertices after deform and skinning)
+  gelenk mesh IMAGE.png [--alpha-threshold 0-255] [--padding PX] [--detail PX] [--density PX]
+              -o MESH.json   (a triangle mesh from the image's alpha, in pixels, y down)
   gelenk render FILE.gelenk [--animation NAME] [--time SECONDS] [--width W] [--height H]
                 [--background transparent|RRGGBB] -o OUT.png
   gelenk simulate FILE.gelenk SCENARIO.json   (mixer steps in, sampled world matrices out as JSON)
@@ -31,7 +34,7 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
     let (command, rest) = argv.split_first().ok_or_else(|| CliError::Usage("no command given".into()))?;
     match command.as_str() {
         "validate" => validate(&Args::parse(rest, &[], &[])?),
-        "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json"])?),
+        "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json", "--vertices"])?),
         "render" => {
             render(&Args::parse(rest, &["--animation", "--time", "--width", "--height", "--background", "-o"], &[])?)
         }
@@ -45,11 +48,11 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
     }
 }
 
-fn read(path: &str) -> Result<Vec<u8>, CliError> {
+pub(crate) fn read(path: &str) -> Result<Vec<u8>, CliError> {
     std::fs::read(path).map_err(|e| CliError::Io { path: path.into(), message: e.to_string() })
 }
 
-fn write(path: &str, bytes: &[u8]) -> Result<(), CliError> {
+pub(crate) fn write(path: &str, bytes: &[u8]) -> Result<(), CliError> {
     std::fs::write(path, bytes).map_err(|e| CliError::Io { path: path.into(), message: e.to_string() })
 }
 
@@ -105,11 +108,14 @@ fn pose(args: &Args) -> Result<(), CliError> {
                 })
             })
             .collect();
-        let out = serde_json::json!({
+        let mut out = serde_json::json!({
             "animation": args.get("--animation"),
             "time": instance.time(),
             "bones": bones,
         });
+        if args.flag("--vertices") {
+            out["slots"] = slot_vertices(&doc, &instance).into();
+        }
         println!("{out:#}");
     } else {
         println!("{:<24} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}", "bone", "a", "b", "c", "d", "x", "y");
@@ -119,8 +125,27 @@ fn pose(args: &Args) -> Result<(), CliError> {
                 bone.name, w.a, w.b, w.c, w.d, w.x, w.y
             );
         }
+        if args.flag("--vertices") {
+            for slot in slot_vertices(&doc, &instance) {
+                println!("{slot}");
+            }
+        }
     }
     Ok(())
+}
+
+/// Every visible slot in draw order with its world vertices (a region's four corners).
+fn slot_vertices(doc: &Document, instance: &Instance) -> Vec<serde_json::Value> {
+    let mut vertices = Vec::new();
+    instance
+        .local()
+        .draw_order
+        .iter()
+        .filter_map(|&slot| {
+            gelenk_pose::shown(doc, instance, slot, &mut vertices)?;
+            Some(serde_json::json!({ "slot": doc.slots[slot].name, "vertices": vertices }))
+        })
+        .collect()
 }
 
 fn parse_background(text: Option<&str>) -> Result<[f64; 4], CliError> {

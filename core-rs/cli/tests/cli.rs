@@ -153,3 +153,20 @@ fn render_writes_a_png_of_the_requested_size() {
     assert_eq!(image.get_pixel(0, 0)[3], 0);
     assert_eq!(image.get_pixel(100, 100)[3], 255);
 }
+
+#[test]
+fn pose_vertices_lists_every_visible_slot_in_draw_order() {
+    let demo = demo();
+    let out =
+        gelenk(&["pose", &demo.to_string_lossy(), "--animation", "walk", "--time", "0.25", "--json", "--vertices"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let slots = json["slots"].as_array().unwrap();
+    assert_eq!(slots.first().unwrap()["slot"], "cape", "the back-most slot comes first");
+    assert_eq!(slots.last().unwrap()["slot"], "head");
+    for slot in slots {
+        let vertices = slot["vertices"].as_array().unwrap();
+        assert!(vertices.len() >= 3, "{slot}");
+        assert!(vertices.iter().all(|v| v[0].as_f64().unwrap().is_finite() && v[1].as_f64().unwrap().is_finite()));
+    }
+}

@@ -341,6 +341,16 @@ impl Character {
         pick_slot(&self.doc, &self.instance, [x, y]).map(|i| self.doc.slots[i].name.clone())
     }
 
+    /// A slot's world vertices after deform and skinning, as x, y pairs (a region's four
+    /// corners, a mesh's vertices); empty when it shows nothing, undefined for an unknown slot.
+    #[wasm_bindgen(js_name = slotVertices)]
+    pub fn slot_vertices(&self, slot: &str) -> Option<Vec<f32>> {
+        let slot = self.doc.slot_index(slot)?;
+        let mut vertices = Vec::new();
+        gelenk_pose::shown(&self.doc, &self.instance, slot, &mut vertices);
+        Some(vertices.into_iter().flatten().collect())
+    }
+
     /// `[minX, minY, maxX, maxY]` of the current pose, or undefined when nothing shows.
     pub fn bounds(&self) -> Option<Vec<f32>> {
         pose_bounds(&self.doc, &self.instance).map(|b| b.to_vec())
