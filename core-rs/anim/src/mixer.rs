@@ -186,6 +186,14 @@ impl Mixer {
     pub fn add(&mut self, doc: &Document, layer: usize, source: Source, options: PlayOptions, delay: Option<f32>) {
         let options = options.sanitized();
         let delay = delay.filter(|d| d.is_finite());
+        // A delay is in seconds; a blend space's time is in cycles, converted at the cycle
+        // length its parameters give now.
+        let last_source = self.layers.get(layer).and_then(|l| l.queue.back().map(|q| &q.entry).or(l.current.as_ref()));
+        let cycle = match last_source.map(|e| e.source) {
+            Some(Source::BlendSpace(space)) => cycle_duration(doc, space, &self.parameters, &mut self.scratch.weights),
+            _ => 1.0,
+        };
+        let delay = delay.map(|d| if cycle > 0.0 { d / cycle } else { 0.0 });
         let Some(l) = self.layer_mut(layer) else {
             return;
         };
@@ -317,10 +325,16 @@ impl Mixer {
             report_crossings(doc, index, current, before, &mut self.events);
             current.time = after;
             if let Some(next) = layer.queue.pop_front() {
-                let overshoot = (after - next.at).abs();
+                // The real time played past the switch goes to the new entry, each in its
+                // own units (seconds, or cycles of a blend space) and speed.
+                let old_unit = unit_seconds(doc, current, &self.parameters, &mut self.scratch.weights);
+                let real = (after - next.at).abs() * old_unit / current.options.speed.abs().max(f32::MIN_POSITIVE);
                 let mut started = next.entry;
+                let new_unit = unit_seconds(doc, &started, &self.parameters, &mut self.scratch.weights);
                 let before_start = started.time;
-                started.time += overshoot.copysign(started.options.speed);
+                if new_unit > 0.0 {
+                    started.time += real * started.options.speed / new_unit;
+                }
                 let previous = layer.current.replace(started);
                 let mix = layer.current.as_ref().map_or(0.0, |e| e.options.mix);
                 layer.mix_elapsed = 0.0;
@@ -458,24 +472,36 @@ fn step(doc: &Document, entry: &mut Entry, dt: f32, parameters: &[f32], weights:
     match entry.source {
         Source::Animation(_) => entry.time += scaled,
         Source::BlendSpace(space) => {
-            // Normalised time: a cycle lasts the weight-averaged duration of the points'
-            // animations, so all of them stay in phase.
-            let Some(space) = doc.blend_spaces.get(space) else {
-                return;
-            };
-            let weights = &mut weights[..space.points.len()];
-            blend_weights(|k| space.points[k].at, space_position(space, parameters), weights);
-            let duration: f32 = space
-                .points
-                .iter()
-                .zip(weights.iter())
-                .map(|(p, w)| w * doc.animations.get(p.animation).map_or(0.0, |a| a.duration))
-                .sum();
+            let duration = cycle_duration(doc, space, parameters, weights);
             if duration > 0.0 {
                 entry.time += scaled / duration;
             }
         }
     }
+}
+
+/// Seconds per unit of an entry's time: 1 for an animation, a cycle's length for a blend space.
+fn unit_seconds(doc: &Document, entry: &Entry, parameters: &[f32], weights: &mut [f32]) -> f32 {
+    match entry.source {
+        Source::Animation(_) => 1.0,
+        Source::BlendSpace(space) => cycle_duration(doc, space, parameters, weights),
+    }
+}
+
+/// Seconds one cycle of a blend space lasts at the given parameters: the weight-averaged
+/// duration of its points' animations (normalised time keeps all of them in phase).
+fn cycle_duration(doc: &Document, space: usize, parameters: &[f32], weights: &mut [f32]) -> f32 {
+    let Some(space) = doc.blend_spaces.get(space) else {
+        return 0.0;
+    };
+    let weights = &mut weights[..space.points.len()];
+    blend_weights(|k| space.points[k].at, space_position(space, parameters), weights);
+    space
+        .points
+        .iter()
+        .zip(weights.iter())
+        .map(|(p, w)| w * doc.animations.get(p.animation).map_or(0.0, |a| a.duration))
+        .sum()
 }
 
 /// Reports event keys and completions crossed while `entry.time` moved from `before`.

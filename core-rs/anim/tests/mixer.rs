@@ -377,3 +377,18 @@ fn a_queued_animation_follows_a_loop_played_backwards() {
     assert_eq!(mixer.source(0), Some(RAISE), "the backwards loop ended at its start, 1 s in");
     assert!((mixer.time(0).unwrap() - 0.1).abs() < 1e-5);
 }
+
+#[test]
+fn a_delay_after_a_blend_space_is_counted_in_seconds() {
+    let doc = doc();
+    let speed = doc.parameter_index("speed").unwrap();
+    // At speed 1 the space plays "raise" alone: a cycle lasts 0.8 s, so 0.4 s is half a cycle.
+    let mut mixer = playing(&doc, Source::BlendSpace(0), true);
+    mixer.set_parameter(speed, 1.0);
+    mixer.add(&doc, 0, SWING, PlayOptions::default(), Some(0.4));
+    mixer.advance(&doc, 0.35);
+    assert_eq!(mixer.source(0), Some(Source::BlendSpace(0)));
+    mixer.advance(&doc, 0.1);
+    assert_eq!(mixer.source(0), Some(SWING), "switched 0.4 s in");
+    assert!((mixer.time(0).unwrap() - 0.05).abs() < 1e-5, "{:?}", mixer.time(0));
+}
