@@ -5,6 +5,10 @@
 //   hero/hero.json           the document: bones, slots, skin, images, the animations
 //                            walk, run and wave, and a walk–run blend space
 //
+// The torso, the arms and the cape are meshes: generated from their images' alpha and
+// bound to their bones with auto weights by the core itself (its Node build), so build
+// first (`npm run build`).
+//
 // Everything is drawn procedurally here with a tiny anti-aliased signed-distance
 // rasterizer; no external art. The output is deterministic (same bytes every run).
 // Paths are relative to this script's folder, so it runs from any working directory.
@@ -421,16 +425,16 @@ function drawLimb(c, w, h, pal, extra) {
   if (extra) extra(inner, r, half);
 }
 
-function drawUpperArm(c) {
-  drawLimb(c, 28, 98, TUNIC, (inner, _r, half) => {
-    // Sleeve cuff at the elbow.
-    detail(c, inner, below(half + 2), TUNIC.dark);
-    detail(c, inner, intersect(below(half), above(half + 3)), TUNIC.line, 0.6);
-  });
-}
-
-function drawForearm(c) {
-  drawLimb(c, 24, 89, SKIN);
+/**
+ * Shoulder to wrist in one image (the elbow at y = 3.5, image y down): the forearm's skin
+ * under a tunic sleeve that reaches past the elbow, so the bend shows cloth.
+ */
+function drawArm(c) {
+  shape(c, capsule(0, 3.5, 0, 68.5, 12), SKIN, { shadow: [4, 0], light: [2, 2] });
+  const cuff = 16;
+  const inner = shape(c, capsule(0, -66.5, 0, cuff, 14), TUNIC, { shadow: [4, 0], light: [2, 2] });
+  detail(c, inner, below(cuff + 2), TUNIC.dark);
+  detail(c, inner, intersect(below(cuff), above(cuff + 3)), TUNIC.line, 0.6);
 }
 
 function drawHand(c, side) {
@@ -486,7 +490,8 @@ const BONES = [
   ["hip", "root", [0, 200], 0, 0],
   ["torso", "hip", [0, 200], 90, 130],
   ["head", "torso", [0, 330], 90, 100],
-  ["cape", "torso", [0, 328], -90, 200],
+  ["cape", "torso", [0, 328], -90, 100],
+  ["cape_tip", "cape", [0, 228], -90, 100],
 ];
 for (const [side, s] of [
   ["left", -1],
@@ -512,9 +517,9 @@ for (const [side, s] of [
   ["left", -1],
   ["right", 1],
 ]) {
-  // Capsules run from joint to joint, so a box is the joint span plus the width.
-  PARTS[`upper_arm_${side}`] = { c: [s * 58, 283], w: 28, h: 98, draw: drawUpperArm };
-  PARTS[`forearm_${side}`] = { c: [s * 58, 215.5], w: 24, h: 89, draw: drawForearm };
+  // Capsules run from joint to joint, so a box is the joint span plus the width. The arm
+  // is one image from shoulder to wrist (a mesh that bends at the elbow).
+  PARTS[`arm_${side}`] = { c: [s * 58, 251.5], w: 28, h: 161, draw: drawArm, bone: `upper_arm_${side}` };
   PARTS[`hand_${side}`] = { c: [s * 58, 166], w: 30, h: 34, draw: (cv) => drawHand(cv, s) };
   PARTS[`thigh_${side}`] = { c: [s * 26, 155], w: 34, h: 124, draw: drawThigh };
   PARTS[`shin_${side}`] = { c: [s * 26, 68], w: 30, h: 114, draw: drawShin };
@@ -531,11 +536,9 @@ const DRAW_ORDER = [
   "shin_right",
   "foot_right",
   "torso",
-  "upper_arm_left",
-  "forearm_left",
+  "arm_left",
   "hand_left",
-  "upper_arm_right",
-  "forearm_right",
+  "arm_right",
   "hand_right",
   "head",
 ];
@@ -591,8 +594,11 @@ function fileBone([name, parent, [wx, wy], wrot, length]) {
   return bone;
 }
 
+/** The bone a part hangs from (its own name unless it says otherwise). */
+const partBone = (part) => PARTS[part].bone ?? part;
+
 function fileRegion(part) {
-  const [, , [jx, jy], wrot] = boneByName.get(part);
+  const [, , [jx, jy], wrot] = boneByName.get(partBone(part));
   const [cx, cy] = PARTS[part].c;
   const [x, y] = rotate(cx - jx, cy - jy, -wrot);
   const region = { type: "region", image: part };
@@ -668,6 +674,7 @@ function walk() {
   bones.head = { rotate: valueKeys((t) => -3 * sin(t)) };
   // The cape lags behind the body's sway.
   bones.cape = { rotate: valueKeys((t) => 4 * sin(t - 0.125)) };
+  bones.cape_tip = { rotate: valueKeys((t) => 7 * sin(t - 0.25)) };
   return { name: "walk", duration: DURATION, bones: sortedBones(bones), events: footsteps(DURATION) };
 }
 
@@ -723,6 +730,7 @@ function run() {
   bones.torso = { rotate: values((u) => 5 * sin(u)) };
   bones.head = { rotate: values((u) => -6 * sin(u)) };
   bones.cape = { rotate: values((u) => 8 * sin(u - 0.125)) };
+  bones.cape_tip = { rotate: values((u) => 14 * sin(u - 0.25)) };
   return { name: "run", duration: RUN_DURATION, bones: sortedBones(bones), events: footsteps(RUN_DURATION) };
 }
 
@@ -782,27 +790,91 @@ function wave() {
 // Main
 // ---------------------------------------------------------------------------
 
-function main() {
-  fs.mkdirSync(IMAGE_DIR, { recursive: true });
+// ---------------------------------------------------------------------------
+// Meshes: generated from the image's alpha and auto-weighted by the core
+// ---------------------------------------------------------------------------
 
+/** Meshed parts, the bones that move them, and their interior point spacing in pixels
+ * (arms denser, so the elbow bends smoothly). */
+const MESHES = {
+  torso: { bones: ["hip", "torso"], density: 14 },
+  cape: { bones: ["cape", "cape_tip"], density: 14 },
+  arm_left: { bones: ["upper_arm_left", "forearm_left"], density: 6 },
+  arm_right: { bones: ["upper_arm_right", "forearm_right"], density: 6 },
+};
+/** Mesh generation: alpha threshold, padding and contour tolerance in pixels. */
+const MESH_PARAMS = { alphaThreshold: 0, padding: 2, detail: 1.5 };
+
+const round = (v, digits) => {
+  const r = Number(v.toFixed(digits));
+  return r === 0 ? 0 : r;
+};
+
+/** A mesh attachment for a part drawn into a PNG of `width` × `height` pixels. */
+function fileMesh(core, name, png, width, height) {
+  const { alphaThreshold, padding, detail } = MESH_PARAMS;
+  const mesh = JSON.parse(core.generateMesh(png, alphaThreshold, padding, detail, MESHES[name].density));
+  const [cx, cy] = PARTS[name].c;
+  // Image pixels (y down, origin top left) → world (y up); the image centre is the part's.
+  const world = mesh.vertices.map(([px, py]) => [cx - width / 2 + px, cy + height / 2 - py]);
+  const bones = MESHES[name].bones.map((b) => boneByName.get(b));
+  const segments = bones.flatMap(([, , [jx, jy], rot, length]) => {
+    const [dx, dy] = rotate(length, 0, rot);
+    return [jx, jy, jx + dx, jy + dy];
+  });
+  const weights = JSON.parse(
+    core.autoWeights(
+      Float32Array.from(world.flat()),
+      Uint32Array.from(mesh.triangles.flat()),
+      Float32Array.from(segments),
+    ),
+  );
+  return {
+    type: "mesh",
+    image: name,
+    uvs: mesh.uvs.map(([u, v]) => [round(u, 5), round(v, 5)]),
+    triangles: mesh.triangles,
+    weights: world.map(([x, y], v) => {
+      // Bind positions in each bone's space; the last weight makes the sum exactly 1.
+      let rest = 1;
+      return weights[v].map(([b, w], k, all) => {
+        const [bone, , [jx, jy], rot] = bones[b];
+        const [bx, by] = rotate(x - jx, y - jy, -rot);
+        const weight = k === all.length - 1 ? round(rest, 4) : round(w, 4);
+        rest -= weight;
+        return { bone, x: round(bx, 3), y: round(by, 3), weight };
+      });
+    }),
+    hull: mesh.hull,
+  };
+}
+
+async function main() {
+  fs.mkdirSync(IMAGE_DIR, { recursive: true });
+  const { loadCoreNode } = await import("../../web/core/dist/node.js");
+  const core = loadCoreNode().wasm;
+
+  const attachments = {};
   for (const name of DRAW_ORDER) {
     const part = PARTS[name];
     const canvas = new Canvas(part.w + 2 * MARGIN, part.h + 2 * MARGIN);
     part.draw(canvas);
     const png = encodePng(canvas.width, canvas.height, canvas.toRgba8());
     fs.writeFileSync(path.join(IMAGE_DIR, `${name}.png`), png);
+    attachments[name] = {
+      [name]: MESHES[name] ? fileMesh(core, name, png, canvas.width, canvas.height) : fileRegion(name),
+    };
   }
-
-  const attachments = {};
-  for (const name of [...DRAW_ORDER].sort()) attachments[name] = { [name]: fileRegion(name) };
+  const sortedAttachments = {};
+  for (const name of Object.keys(attachments).sort()) sortedAttachments[name] = attachments[name];
 
   const doc = {
     format: "gelenk",
     version: 1,
     name: "hero",
     bones: BONES.map(fileBone),
-    slots: DRAW_ORDER.map((name) => ({ name, bone: name, attachment: name })),
-    skins: [{ name: "default", attachments }],
+    slots: DRAW_ORDER.map((name) => ({ name, bone: partBone(name), attachment: name })),
+    skins: [{ name: "default", attachments: sortedAttachments }],
     images: DRAW_ORDER.map((name) => ({ name })),
     events: [{ name: "step" }],
     animations: [walk(), run(), wave()],
@@ -823,4 +895,4 @@ function main() {
   console.log(`wrote ${DRAW_ORDER.length} images and hero.json to ${path.relative(process.cwd(), OUT_DIR) || "."}`);
 }
 
-main();
+await main();

@@ -35,6 +35,11 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
     match command.as_str() {
         "validate" => validate(&Args::parse(rest, &[], &[])?),
         "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json", "--vertices"])?),
+        "mesh" => crate::mesh::mesh(&Args::parse(
+            rest,
+            &["--alpha-threshold", "--padding", "--detail", "--density", "-o"],
+            &[],
+        )?),
         "render" => {
             render(&Args::parse(rest, &["--animation", "--time", "--width", "--height", "--background", "-o"], &[])?)
         }

@@ -2,6 +2,7 @@
 
 mod args;
 mod commands;
+mod mesh;
 mod simulate;
 
 use std::process::ExitCode;

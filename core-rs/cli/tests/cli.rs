@@ -63,7 +63,7 @@ fn the_committed_demo_file_is_packed_from_its_source() {
 fn validate_accepts_the_demo() {
     let out = gelenk(&["validate", demo().to_str().unwrap()]);
     assert!(out.status.success());
-    assert!(String::from_utf8_lossy(&out.stdout).contains("ok (17 bones"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("ok (18 bones, 13 slots"));
 }
 
 #[test]
@@ -108,7 +108,7 @@ fn pose_prints_world_matrices_that_follow_the_animation() {
         pose["bones"].as_array().unwrap().iter().find(|b| b["name"] == name).unwrap().clone()
     };
     let early = pose_at("0.25");
-    assert_eq!(early["bones"].as_array().unwrap().len(), 17);
+    assert_eq!(early["bones"].as_array().unwrap().len(), 18);
     let root = bone(&early, "root");
     for (key, want) in [("a", 1.0), ("b", 0.0), ("c", 0.0), ("d", 1.0), ("x", 0.0), ("y", 0.0)] {
         assert_eq!(root[key].as_f64().unwrap(), want, "root.{key}");
@@ -169,4 +169,53 @@ fn pose_vertices_lists_every_visible_slot_in_draw_order() {
         assert!(vertices.len() >= 3, "{slot}");
         assert!(vertices.iter().all(|v| v[0].as_f64().unwrap().is_finite() && v[1].as_f64().unwrap().is_finite()));
     }
+}
+
+/// A PNG of a filled disc (or nothing) on transparency.
+fn disc_png(name: &str, radius: f32) -> PathBuf {
+    let image = image::RgbaImage::from_fn(64, 48, |x, y| {
+        let d = ((x as f32 + 0.5 - 32.0).powi(2) + (y as f32 + 0.5 - 24.0).powi(2)).sqrt();
+        image::Rgba([200, 50, 50, if d <= radius { 255 } else { 0 }])
+    });
+    let path = scratch(name);
+    image.save(&path).unwrap();
+    path
+}
+
+#[test]
+fn mesh_writes_a_triangle_mesh_in_image_pixels() {
+    let png = disc_png("disc.png", 16.0);
+    let out = scratch("disc.json");
+    let run =
+        gelenk(&["mesh", &png.to_string_lossy(), "--padding", "1", "--density", "8", "-o", &out.to_string_lossy()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!((json["width"].as_u64(), json["height"].as_u64()), (Some(64), Some(48)));
+    let vertices = json["vertices"].as_array().unwrap();
+    assert_eq!(vertices.len(), json["uvs"].as_array().unwrap().len());
+    assert!(json["triangles"].as_array().unwrap().len() > 8);
+    // Every vertex lies around the disc: within its radius plus padding and a pixel.
+    for v in vertices {
+        let (x, y) = (v[0].as_f64().unwrap(), v[1].as_f64().unwrap());
+        assert!(((x - 32.0).powi(2) + (y - 24.0).powi(2)).sqrt() <= 16.0 + 1.0 + 2.0, "({x}, {y})");
+    }
+    assert_eq!(json["contours"].as_array().unwrap().len(), 1);
+}
+
+#[test]
+fn mesh_explains_an_empty_image_and_bad_parameters() {
+    let png = disc_png("empty.png", -1.0);
+    let out = scratch("empty.json");
+    let run = gelenk(&["mesh", &png.to_string_lossy(), "-o", &out.to_string_lossy()]);
+    assert!(!run.status.success());
+    assert!(
+        String::from_utf8_lossy(&run.stderr).contains("nothing visible"),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let run = gelenk(&["mesh", &png.to_string_lossy(), "--alpha-threshold", "300", "-o", &out.to_string_lossy()]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&run.stderr).contains("--alpha-threshold must be 0–255"));
+    let run = gelenk(&["mesh", &png.to_string_lossy(), "--padding", "-3", "-o", &out.to_string_lossy()]);
+    assert_eq!(run.status.code(), Some(2), "{}", String::from_utf8_lossy(&run.stderr));
 }

@@ -274,7 +274,7 @@ impl Document {
 
     /// Writes a `.gelenk` file from a file document and one PNG per image, in order.
     pub fn pack_file(file: &FileDocument, pngs: &[&[u8]]) -> Result<Vec<u8>, LoadError> {
-        let json = serde_json::to_vec_pretty(file).map_err(|e| LoadError::Json(e.to_string()))?;
+        let json = serde_json::to_vec(file).map_err(|e| LoadError::Json(e.to_string()))?;
         let mut chunks = vec![Chunk { tag: *b"JSON", data: &json }];
         chunks.extend(pngs.iter().map(|data| Chunk { tag: *b"IMG ", data }));
         Ok(pack(&chunks))

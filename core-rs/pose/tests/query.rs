@@ -1,6 +1,6 @@
 //! The editor's queries on the demo character: what is under a point, how big the pose is.
 
-use gelenk_model::Document;
+use gelenk_model::{Attachment, Document, MeshVertices};
 use gelenk_pose::{content_bounds, pick_bone, pick_slot, pose_bounds, Instance};
 
 fn demo() -> (Document, Instance) {
@@ -48,14 +48,31 @@ fn pose_bounds_follow_the_animation() {
     assert!(content[3] >= waving[3] - 1.0 && content[0] <= setup[0] && content[2] >= setup[2], "{content:?}");
 }
 
-/// The setup bounds computed from the region corners directly.
+/// The setup bounds computed directly: region corners, and weighted mesh vertices skinned
+/// here by hand (the demo's meshes are all weighted).
 fn gelenk_render_free_setup_bounds(doc: &Document, instance: &Instance) -> [f32; 4] {
     let mut b = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
+    let mut add = |p: [f32; 2]| b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
     for (i, slot) in doc.slots.iter().enumerate() {
-        if let Some(gelenk_model::Attachment::Region(r)) = doc.setup_attachment(i) {
-            for (p, _) in gelenk_pose::region_corners(instance.world(slot.bone).unwrap(), r) {
-                b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
+        match doc.setup_attachment(i) {
+            Some(Attachment::Region(r)) => {
+                for (p, _) in gelenk_pose::region_corners(instance.world(slot.bone).unwrap(), r) {
+                    add(p);
+                }
             }
+            Some(Attachment::Mesh(m)) => {
+                let MeshVertices::Weighted(skin) = &m.vertices else { panic!("the demo's meshes are weighted") };
+                for v in skin.starts.windows(2) {
+                    let mut p = [0.0, 0.0];
+                    for k in v[0] as usize..v[1] as usize {
+                        let (x, y) =
+                            instance.world(skin.bones[k] as usize).unwrap().apply(skin.bind[k][0], skin.bind[k][1]);
+                        p = [p[0] + skin.weights[k] * x, p[1] + skin.weights[k] * y];
+                    }
+                    add(p);
+                }
+            }
+            None => {}
         }
     }
     b

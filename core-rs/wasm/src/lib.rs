@@ -5,6 +5,7 @@
 
 #[cfg(target_arch = "wasm32")]
 mod canvas;
+mod mesh;
 
 use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source, MAX_LAYERS};
 use gelenk_model::Document;
