@@ -128,20 +128,25 @@ function wasmScenario(rig, instances) {
   };
 }
 
+/** How many repetitions of `run(n)` take about 100 ms (as gelenk-bench calibrates). */
+function calibrate(run) {
+  let n = 1;
+  let elapsed = 0;
+  for (;;) {
+    const start = performance.now();
+    run(n);
+    elapsed = performance.now() - start;
+    if (elapsed >= 12.5 || n >= 1 << 20) break;
+    n *= 2;
+  }
+  return Math.max(1, Math.round((100 / Math.max(elapsed, 1e-6)) * n));
+}
+
 /** Median µs per instance-frame, each run about 100 ms (as gelenk-bench times it). */
 function timeWasm(rig, instances) {
   const s = wasmScenario(rig, instances);
   s.run(10);
-  let frames = 1;
-  let elapsed = 0;
-  for (;;) {
-    const start = performance.now();
-    s.run(frames);
-    elapsed = performance.now() - start;
-    if (elapsed >= 12.5 || frames >= 1 << 20) break;
-    frames *= 2;
-  }
-  frames = Math.max(1, Math.round((100 / Math.max(elapsed, 1e-6)) * frames));
+  const frames = calibrate((n) => s.run(n));
   const perRun = [];
   for (let r = 0; r < RUNS; r++) {
     const start = performance.now();
@@ -177,6 +182,99 @@ if (split) {
     `${split.advanceUs.toFixed(2)} / ${split.mixerApplyUs.toFixed(2)} / ${split.forwardKinematicsUs.toFixed(2)} µs`,
     `best of ${RUNS}; ${slots} slots`,
   ]);
+}
+
+// Linear blend skinning (core-rs/bench/src/skinning.rs): the workload gelenk-bench timed
+// natively, written out and skinned in wasm (with SIMD), checked against a reference here.
+step("timing linear blend skinning in wasm (Node)");
+const skinPath = join(tmpdir(), `gelenk-bench-skinning-${process.pid}.bin`);
+native(["--write-skinning", skinPath]);
+const skinBytes = readFileSync(skinPath);
+rmSync(skinPath, { force: true });
+
+/** The workload's arrays from `Workload::to_bytes`: u32 counts, then the arrays in order. */
+function readSkinning(bytes) {
+  const words = new Uint32Array(new Uint8Array(bytes).buffer); // a copy, 4-byte aligned
+  const [bones, vertices, influences] = words;
+  let at = 3;
+  const take = (Type, n) => {
+    const array = new Type(words.buffer, at * 4, n);
+    at += n;
+    return array;
+  };
+  return {
+    world: take(Float32Array, 6 * bones),
+    starts: take(Uint32Array, vertices + 1),
+    bones: take(Uint32Array, influences),
+    bind: take(Float32Array, 2 * influences),
+    weights: take(Float32Array, influences),
+  };
+}
+
+/** Throws unless the skinned `vertices` (x, y pairs) match a plain JS skinning of `w`. */
+function checkSkinning(w, vertices) {
+  const close = (got, want) => Math.abs(got - want) <= 1e-5 * Math.max(1, Math.abs(want));
+  for (let v = 0; v + 1 < w.starts.length; v++) {
+    let [x, y] = [0, 0];
+    for (let k = w.starts[v]; k < w.starts[v + 1]; k++) {
+      const [m, px, py, weight] = [6 * w.bones[k], w.bind[2 * k], w.bind[2 * k + 1], w.weights[k]];
+      x += weight * (w.world[m] * px + w.world[m + 1] * py + w.world[m + 4]);
+      y += weight * (w.world[m + 2] * px + w.world[m + 3] * py + w.world[m + 5]);
+    }
+    const [gx, gy] = [vertices[2 * v], vertices[2 * v + 1]];
+    if (!(close(gx, x) && close(gy, y))) {
+      throw new Error(`wasm skinning: vertex ${v} is at (${gx}, ${gy}), not (${x}, ${y})`);
+    }
+  }
+}
+
+const workload = readSkinning(skinBytes);
+const skinning = new core.wasm.SkinningBench(
+  workload.world,
+  workload.starts,
+  workload.bones,
+  workload.bind,
+  workload.weights,
+);
+skinning.run(3);
+checkSkinning(workload, skinning.vertices());
+const passes = calibrate((n) => skinning.run(n));
+const skinRates = [];
+for (let r = 0; r < RUNS; r++) {
+  const start = performance.now();
+  skinning.run(passes);
+  skinRates.push((skinning.influences() * passes) / ((performance.now() - start) / 1000));
+}
+skinning.free();
+const skin = report.skinning;
+const skinNote = `${skin.vertices} vertices, ${skin.influences} influences, ${skin.bones} bones; median of ${RUNS}`;
+const perSecond = (rate) => `${(rate / 1e6).toFixed(0)} M influences/s`;
+rows.push(["skinning, native", perSecond(skin.influencesPerSecond), skinNote]);
+rows.push(["skinning, wasm in Node", perSecond(median(skinRates)), skinNote]);
+
+// Mesh generation (core-rs/bench/src/meshes.rs): generated images with islands and holes,
+// decode excluded (PNG decoding is its own row); the same alpha rasters in wasm.
+step("timing mesh generation in wasm (Node)");
+for (const m of report.meshGeneration) {
+  const note = `${m.vertices} vertices, ${m.triangles} triangles, ${m.contours} contours; median`;
+  rows.push([`mesh generation ${m.size}², native`, `${m.medianMs.toFixed(1)} ms`, note]);
+  const scenePath = join(tmpdir(), `gelenk-bench-mesh-${process.pid}.bin`);
+  native(["--write-mesh-scene", String(m.size), scenePath]);
+  const alpha = new Uint8Array(readFileSync(scenePath));
+  rmSync(scenePath, { force: true });
+  const generate = () => core.wasm.generateMeshFromAlpha(m.size, m.size, alpha, 0, 2, 2, 0);
+  const expected = JSON.parse(generate());
+  if (expected.vertices.length !== m.vertices) {
+    throw new Error(`wasm mesh ${m.size}²: ${expected.vertices.length} vertices, native ${m.vertices}`);
+  }
+  const times = [];
+  for (let r = 0; r < (m.size > 2048 ? 3 : 9); r++) {
+    const start = performance.now();
+    generate();
+    times.push(performance.now() - start);
+  }
+  rows.push([`mesh generation ${m.size}², wasm in Node`, `${median(times).toFixed(1)} ms`, note]);
+  rows.push([`PNG decode ${m.size}² (RGBA), native`, `${m.decodeMs.toFixed(1)} ms`, "reported apart from generation"]);
 }
 
 const widths = [0, 1, 2].map((c) =>

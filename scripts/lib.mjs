@@ -18,6 +18,15 @@ export const flavors = [
 
 const cargoBin = join(process.env.CARGO_HOME ?? join(process.env.HOME ?? "/root", ".cargo"), "bin");
 const env = { ...process.env, PATH: `${cargoBin}:${join(root, "node_modules", ".bin")}:${process.env.PATH}` };
+/**
+ * The environment of cargo commands for the wasm target: SIMD on (every browser with
+ * WebGPU has it; the skinning kernel uses it). Clippy gets it too, so that it checks the
+ * code that ships and shares the build's artifacts instead of rebuilding them.
+ */
+export const wasmEnv = {
+  ...env,
+  RUSTFLAGS: [process.env.RUSTFLAGS, "-C target-feature=+simd128"].filter(Boolean).join(" "),
+};
 
 /** Runs a command with inherited output; throws with the command line when it fails. */
 export function run(cmd, args, options = {}) {
@@ -96,6 +105,7 @@ export function buildWasm() {
     step(`building the wasm core (${flavor.name})`);
     run("cargo", ["build", "--release", "--target", wasmTriple, "-p", "gelenk-wasm", ...flavor.features], {
       cwd: coreRs,
+      env: wasmEnv,
     });
     const out = join(root, "web", "core", "dist", "wasm", flavor.name);
     mkdirSync(out, { recursive: true });
@@ -106,7 +116,8 @@ export function buildWasm() {
     if (existsSync(stamp) && readFileSync(stamp, "utf8") === hash) continue;
     run("wasm-bindgen", ["--target", "web", "--out-dir", out, "--out-name", "gelenk", built]);
     const wasm = join(out, "gelenk_bg.wasm");
-    // The features rustc enables by default for wasm32; wasm-opt must accept them.
+    // The features rustc enables by default for wasm32, and SIMD (wasmEnv); wasm-opt must
+    // accept them.
     const features = [
       "--enable-bulk-memory",
       "--enable-mutable-globals",
@@ -114,6 +125,7 @@ export function buildWasm() {
       "--enable-sign-ext",
       "--enable-reference-types",
       "--enable-multivalue",
+      "--enable-simd",
     ];
     run("wasm-opt", ["-Oz", ...features, wasm, "-o", wasm]);
     writeFileSync(stamp, hash);

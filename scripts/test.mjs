@@ -10,6 +10,7 @@ import {
   ensureSystemPackages,
   run,
   step,
+  wasmEnv,
   wasmTriple,
 } from "./lib.mjs";
 
@@ -23,7 +24,10 @@ const steps = [
   [
     "cargo clippy (wasm)",
     () =>
-      run("cargo", ["clippy", "-p", "gelenk-wasm", "--target", wasmTriple, "--", "-D", "warnings"], { cwd: coreRs }),
+      run("cargo", ["clippy", "-p", "gelenk-wasm", "--target", wasmTriple, "--", "-D", "warnings"], {
+        cwd: coreRs,
+        env: wasmEnv,
+      }),
   ],
   ["cargo test", () => run("cargo", ["test", "--workspace"], { cwd: coreRs })],
   ["wasm build", buildWasm],

@@ -3,7 +3,9 @@
 //! `scripts/bench.mjs` replays the same scenario through the wasm API in Node, so keep the
 //! two in step (it reads the constants below from the binary's JSON).
 
+pub mod meshes;
 pub mod rig;
+pub mod skinning;
 
 pub use rig::{production_document, production_rig, production_rig_file, ANIMATIONS, WAVE_ARM};
 

@@ -1,8 +1,12 @@
 //! `gelenk-bench`: times the production-rig scenario natively and prints one JSON object:
 //! µs per instance-frame (median of several runs) for 1, 10, 100 and 1000 instances, and
-//! a breakdown of one frame at 100 instances. `gelenk-bench --write-rig PATH` writes the
-//! packed rig instead, so `scripts/bench.mjs` can time the identical rig in wasm.
+//! a breakdown of one frame at 100 instances, linear blend skinning throughput, and mesh
+//! generation on generated images. `gelenk-bench --write-rig PATH` writes the packed rig
+//! instead, `--write-skinning PATH` the skinning workload and `--write-mesh-scene SIZE PATH`
+//! a test image's alpha, so `scripts/bench.mjs` can time the identical data in wasm.
 
+use gelenk_bench::meshes;
+use gelenk_bench::skinning::{self, Workload};
 use gelenk_bench::{
     production_document, production_rig_file, Layers, Scenario, DT, MIX, STAGGER_FRAMES, SWITCH_FRAMES,
 };
@@ -11,6 +15,8 @@ use std::process::ExitCode;
 use std::time::{Duration, Instant};
 
 const RUNS: usize = 7;
+/// Mesh generation: image sizes and runs per size.
+const MESH_SIZES: [(usize, usize); 2] = [(1024, 15), (4096, 5)];
 const INSTANCES: [usize; 4] = [1, 10, 100, 1000];
 /// Each timed run lasts about this long.
 const TARGET: Duration = Duration::from_millis(100);
@@ -105,6 +111,22 @@ fn bench() -> Result<Value, String> {
         Layers { crossfade: false, wave: false },
     ];
     let breakdowns = variants.iter().map(|&l| breakdown(&doc, 100, l)).collect::<Result<Vec<_>, _>>()?;
+    let workload = Workload::new(skinning::BONES, skinning::VERTICES);
+    let skinning_rate = skinning::influences_per_second(&workload, RUNS, TARGET);
+    let meshes = MESH_SIZES
+        .iter()
+        .map(|&(size, runs)| {
+            let (ms, mesh) = meshes::time_generation(size, runs).map_err(|e| e.to_string())?;
+            Ok(json!({
+                "size": size,
+                "medianMs": ms,
+                "decodeMs": meshes::time_decode(size, runs)?,
+                "vertices": mesh.vertices.len(),
+                "triangles": mesh.triangles.len(),
+                "contours": mesh.contours.len(),
+            }))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
     let channels: usize = doc.animations.iter().map(|a| a.bones.channels.len() + a.slots.len()).sum();
     Ok(json!({
         "profile": if cfg!(debug_assertions) { "debug" } else { "optimized" },
@@ -126,7 +148,24 @@ fn bench() -> Result<Value, String> {
         "runs": RUNS,
         "results": results,
         "breakdown": breakdowns,
+        "skinning": {
+            "bones": workload.world.len(),
+            "influences": workload.influences(),
+            "vertices": workload.vertices(),
+            "influencesPerSecond": skinning_rate,
+        },
+        "meshGeneration": meshes,
     }))
+}
+
+fn write(path: &str, bytes: &[u8]) -> ExitCode {
+    match std::fs::write(path, bytes) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("gelenk-bench: cannot write {path}: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }
 
 fn main() -> ExitCode {
@@ -142,15 +181,19 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        [flag, path] if flag == "--write-rig" => match std::fs::write(path, production_rig_file()) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("gelenk-bench: cannot write {path}: {e}");
-                ExitCode::FAILURE
+        [flag, path] if flag == "--write-rig" => write(path, &production_rig_file()),
+        [flag, path] if flag == "--write-skinning" => {
+            write(path, &Workload::new(skinning::BONES, skinning::VERTICES).to_bytes())
+        }
+        [flag, size, path] if flag == "--write-mesh-scene" => match size.parse() {
+            Ok(size) => write(path, &meshes::scene(size)),
+            Err(_) => {
+                eprintln!("gelenk-bench: --write-mesh-scene expects a size in pixels, got '{size}'");
+                ExitCode::from(2)
             }
         },
         _ => {
-            eprintln!("usage: gelenk-bench [--write-rig PATH]");
+            eprintln!("usage: gelenk-bench [--write-rig PATH | --write-skinning PATH | --write-mesh-scene SIZE PATH]");
             ExitCode::from(2)
         }
     }

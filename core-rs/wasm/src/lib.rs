@@ -3,6 +3,7 @@
 //! browser) a [`CanvasRenderer`]. Per-frame data stays in wasm memory and is read by
 //! pointer; only rarely-changing values (names, events, errors) cross as JS values.
 
+mod bench;
 #[cfg(target_arch = "wasm32")]
 mod canvas;
 mod mesh;
@@ -13,6 +14,7 @@ use gelenk_pose::{content_bounds, find_source, pick_bone, pick_slot, pose_bounds
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
+pub use bench::SkinningBench;
 #[cfg(target_arch = "wasm32")]
 pub use canvas::CanvasRenderer;
 

@@ -16,12 +16,30 @@ pub fn generate_mesh(
     detail: f32,
     density: f32,
 ) -> Result<String, JsError> {
-    let params = Params { alpha_threshold, padding, detail, density };
-    params.validate().map_err(|e| JsError::new(&e.to_string()))?;
     let image = ImageAsset::from_png("image", png).map_err(|e| JsError::new(&e.to_string()))?;
     let alpha: Vec<u8> = image.premultiplied_rgba.chunks_exact(4).map(|p| p[3]).collect();
-    let mesh = generate(Alpha { width: image.width, height: image.height, alpha: &alpha }, &params)
-        .map_err(|e| JsError::new(&e.to_string()))?;
+    let params = Params { alpha_threshold, padding, detail, density };
+    mesh_json(Alpha { width: image.width, height: image.height, alpha: &alpha }, &params)
+}
+
+/// [`generate_mesh`] from pixels already decoded: one alpha byte per pixel, rows top to
+/// bottom (what a canvas's `ImageData` gives, every fourth byte).
+#[wasm_bindgen(js_name = generateMeshFromAlpha)]
+pub fn generate_mesh_from_alpha(
+    width: u32,
+    height: u32,
+    alpha: &[u8],
+    alpha_threshold: u8,
+    padding: f32,
+    detail: f32,
+    density: f32,
+) -> Result<String, JsError> {
+    mesh_json(Alpha { width, height, alpha }, &Params { alpha_threshold, padding, detail, density })
+}
+
+fn mesh_json(image: Alpha<'_>, params: &Params) -> Result<String, JsError> {
+    params.validate().map_err(|e| JsError::new(&e.to_string()))?;
+    let mesh = generate(image, params).map_err(|e| JsError::new(&e.to_string()))?;
     Ok(gelenk_mesh::json::generated_mesh(&mesh).to_string())
 }
 
