@@ -381,6 +381,7 @@ pub fn production_rig() -> (FileDocument, Vec<Vec<u8>>) {
         events: Vec::new(),
         animations,
         blend_spaces: Vec::new(),
+        ik: Vec::new(),
     };
     (file, vec![png()])
 }

@@ -1,7 +1,7 @@
 use crate::container::{pack, tag_name, unpack, Chunk};
 use crate::file::{FileDocument, Inherit};
 use crate::validate::Validator;
-use crate::{BoneChannels, Curve, ImageAsset, LoadError, FORMAT_VERSION};
+use crate::{BoneChannels, Curve, IkConstraint, ImageAsset, LoadError, Step, FORMAT_VERSION};
 use std::collections::BTreeMap;
 
 pub use crate::file::BlendMode;
@@ -231,6 +231,10 @@ pub struct Document {
     pub bones: Vec<Bone>,
     /// Bone indices, each parent before its children.
     pub update_order: Vec<usize>,
+    /// Inverse kinematics constraints.
+    pub ik: Vec<IkConstraint>,
+    /// The pose update: bones and constraints interleaved, each after what it reads.
+    pub steps: Vec<Step>,
     /// In setup draw order.
     pub slots: Vec<Slot>,
     pub skins: Vec<Skin>,

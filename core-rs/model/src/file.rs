@@ -45,6 +45,60 @@ pub struct FileDocument {
     pub animations: Vec<FileAnimation>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub blend_spaces: Vec<FileBlendSpace>,
+    /// Inverse kinematics constraints, evaluated between the bone updates.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ik: Vec<FileIk>,
+}
+
+/// Turns a chain of bones so that its tip reaches a target bone.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+pub struct FileIk {
+    pub name: String,
+    #[serde(rename = "type")]
+    pub kind: IkKind,
+    /// The chain, parent first: one bone for `aim`, two for `twoBone`, two or more for
+    /// `ccd`, each the child of the one before.
+    pub bones: Vec<String>,
+    pub target: String,
+    /// 0 keeps the keyed pose, 1 is the solve.
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix: f32,
+    /// Two-bone: which way the middle joint bends.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub bend: IkBend,
+    /// Two-bone: scale the bones to reach a target out of reach.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub stretch: bool,
+    /// Two-bone: scale the bones down for a target too close.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub compress: bool,
+    /// CCD: sweeps at most (default 10).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<u32>,
+    /// CCD: distance from the target that counts as reached (default 0.5 units).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f32>,
+    /// CCD: per bone `[min, max]` degrees relative to its parent (default none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub limits: Vec<[f32; 2]>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum IkKind {
+    Aim,
+    TwoBone,
+    Ccd,
+}
+
+/// The sign of the turn from the first bone to the second.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum IkBend {
+    #[default]
+    Positive,
+    Negative,
 }
 
 /// How a bone takes its parent's transform; the modes and names of Spine 4.2.

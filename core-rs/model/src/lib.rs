@@ -6,6 +6,7 @@
 //! index-resolved form every other crate works with.
 
 mod channels;
+mod constraints;
 mod container;
 mod curve;
 mod document;
@@ -15,11 +16,13 @@ mod image_asset;
 mod validate;
 
 pub use channels::{BoneChannels, Channel, Property, Segment};
+pub use constraints::{IkConstraint, Step};
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
 pub use curve::{Bezier, Curve, Shape};
 pub use document::*;
 pub use error::LoadError;
 pub use file::Inherit;
+pub use file::{IkBend, IkKind};
 pub use image_asset::{ImageAsset, MAX_IMAGE_SIDE};
 
 /// Current version of the JSON document inside a `.gelenk` file.

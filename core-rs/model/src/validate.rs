@@ -120,13 +120,22 @@ impl<'a> Validator<'a> {
             .map(|a| self.animation(a, &bone_index, &slot_index, &event_index, &events, &skins))
             .collect();
         let blend_spaces = self.blend_spaces(&animation_index);
+        let mut found = Vec::new();
+        let ik = crate::constraints::ik_constraints(&file.ik, &bones, &bone_index, &mut |p, w| found.push((p, w)));
+        for (path, what) in found {
+            self.problem(path, what);
+        }
+        self.names("ik", file.ik.iter().map(|k| k.name.as_str()));
         if !self.problems.is_empty() {
             return Err(LoadError::Invalid(self.problems));
         }
+        let steps = crate::constraints::steps(&bones, &update_order, &ik).map_err(|e| LoadError::Invalid(vec![e]))?;
         Ok(Document {
             name: file.name.clone(),
             bones,
             update_order,
+            ik,
+            steps,
             slots,
             skins,
             attachment_names: self.attachment_names,

@@ -5,6 +5,7 @@
 
 mod affine;
 mod geometry;
+mod ik;
 mod query;
 mod skinning;
 
@@ -14,7 +15,7 @@ pub use query::{content_bounds, pick_bone, pick_slot, pose_bounds};
 pub use skinning::{bind_positions, mesh_vertices, shown, skin_vertices, Shown};
 
 use gelenk_anim::{LocalPose, Mixer, PlayOptions, Source};
-use gelenk_model::{Document, Inherit};
+use gelenk_model::{Document, Inherit, Step};
 
 /// Floats per bone in [`Instance::world_buffer`]: a, b, c, d, x, y.
 pub const WORLD_STRIDE: usize = 6;
@@ -26,6 +27,8 @@ pub struct Instance {
     local: LocalPose,
     world: Vec<Affine>,
     skin: Option<usize>,
+    /// Per IK constraint, a world point that replaces its target bone (set at runtime).
+    ik_targets: Vec<Option<[f32; 2]>>,
 }
 
 impl Instance {
@@ -35,6 +38,7 @@ impl Instance {
             local: LocalPose::setup(doc),
             world: vec![Affine::IDENTITY; doc.bones.len()],
             skin: None,
+            ik_targets: vec![None; doc.ik.len()],
         };
         instance.update(doc);
         instance
@@ -93,20 +97,54 @@ impl Instance {
         &self.local
     }
 
-    /// Evaluates the mixer and refreshes the world transforms.
+    /// Evaluates the mixer, then the update list: bones by forward kinematics and IK
+    /// constraints between them (they turn their chain's local pose before it updates).
     pub fn update(&mut self, doc: &Document) {
         self.mixer.apply(doc, &mut self.local);
-        for &i in &doc.update_order {
-            let bone = &doc.bones[i];
-            let local = &self.local.bones[i];
-            let w = match bone.parent {
-                Some(p) => child_world(&self.world[p], local, bone.inherit),
-                None => Affine::from_local(local),
-            };
-            // Validated numbers keep every pose finite in practice; a pathological chain
-            // (many huge scales) would overflow, and then the bone collapses instead of
-            // spreading NaN to the renderer and to callers.
-            self.world[i] = if w.is_finite() { w } else { bytemuck::Zeroable::zeroed() };
+        for step in &doc.steps {
+            match *step {
+                Step::Bone(i) => self.update_bone(doc, i),
+                Step::Ik(c) => {
+                    let Some(constraint) = doc.ik.get(c) else { continue };
+                    let target = self
+                        .ik_targets
+                        .get(c)
+                        .copied()
+                        .flatten()
+                        .or_else(|| self.world.get(constraint.target).map(|w| [w.x, w.y]));
+                    if let Some(target) = target {
+                        ik::solve(constraint, target, &doc.bones, &mut self.local.bones, &self.world);
+                    }
+                }
+            }
+        }
+    }
+
+    fn update_bone(&mut self, doc: &Document, i: usize) {
+        let (Some(bone), Some(local)) = (doc.bones.get(i), self.local.bones.get(i)) else {
+            return;
+        };
+        let w = match bone.parent.and_then(|p| self.world.get(p)) {
+            Some(parent) => child_world(parent, local, bone.inherit),
+            None => Affine::from_local(local),
+        };
+        // Validated numbers keep every pose finite in practice; a pathological chain
+        // (many huge scales) would overflow, and then the bone collapses instead of
+        // spreading NaN to the renderer and to callers.
+        if let Some(out) = self.world.get_mut(i) {
+            *out = if w.is_finite() { w } else { bytemuck::Zeroable::zeroed() };
+        }
+    }
+
+    /// Aims IK constraint `constraint` at a world point instead of its target bone (`None`
+    /// goes back to the bone). False for an unknown constraint.
+    pub fn set_ik_target(&mut self, constraint: usize, target: Option<[f32; 2]>) -> bool {
+        match self.ik_targets.get_mut(constraint) {
+            Some(t) => {
+                *t = target.filter(|p| p[0].is_finite() && p[1].is_finite());
+                true
+            }
+            None => false,
         }
     }
 

@@ -1,0 +1,113 @@
+//! IK constraints in the pose update: chains reach their targets (or point at them when
+//! out of reach), mix 0 keeps the keyed pose, a runtime target replaces the target bone, and
+//! a target that hangs below its own chain is refused on load.
+
+use gelenk_model::file::FileDocument;
+use gelenk_model::{Document, LoadError};
+use gelenk_pose::Instance;
+
+fn load(json: &str) -> Result<Document, LoadError> {
+    let file: FileDocument = serde_json::from_str(json).unwrap();
+    Document::from_file(file, &[])
+}
+
+/// A leg hanging from a hip: thigh (100) and shin (100), a foot target bone on the root.
+fn leg(ik: &str) -> Document {
+    load(&format!(
+        r#"{{"format":"gelenk","version":1,
+          "bones":[{{"name":"root"}},{{"name":"hip","parent":"root","y":200}},
+            {{"name":"thigh","parent":"hip","rotation":-90,"length":100}},
+            {{"name":"shin","parent":"thigh","x":100,"length":100}},
+            {{"name":"target","parent":"root","x":40,"y":40}},
+            {{"name":"t1","parent":"root","x":10,"y":300,"length":30}},
+            {{"name":"t2","parent":"t1","x":30,"length":30}},{{"name":"t3","parent":"t2","x":30,"length":30}},
+            {{"name":"t4","parent":"t3","x":30,"length":30}}],
+          "ik":[{ik}]}}"#
+    ))
+    .unwrap()
+}
+
+fn tip(doc: &Document, instance: &Instance, bone: &str) -> [f32; 2] {
+    let i = doc.bone_index(bone).unwrap();
+    let (x, y) = instance.world(i).unwrap().apply(doc.bones[i].length, 0.0);
+    [x, y]
+}
+
+fn near(a: [f32; 2], b: [f32; 2], tolerance: f32) -> bool {
+    (a[0] - b[0]).hypot(a[1] - b[1]) <= tolerance
+}
+
+#[test]
+fn a_two_bone_chain_reaches_its_target_bending_either_way() {
+    let mut knees = Vec::new();
+    for bend in ["positive", "negative"] {
+        let doc = leg(&format!(
+            r#"{{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target","bend":"{bend}"}}"#
+        ));
+        let instance = Instance::new(&doc);
+        assert!(near(tip(&doc, &instance, "shin"), [40.0, 40.0], 1e-3), "{bend}: {:?}", tip(&doc, &instance, "shin"));
+        knees.push(instance.bone_world_position(doc.bone_index("shin").unwrap()).unwrap());
+    }
+    // The knees lie on opposite sides of the line from hip to target.
+    let side = |k: [f32; 2]| (40.0 - 0.0) * (k[1] - 200.0) - (40.0 - 200.0) * (k[0] - 0.0);
+    assert!(side(knees[0]) * side(knees[1]) < 0.0, "{knees:?}");
+}
+
+#[test]
+fn an_unreachable_target_gets_a_straight_chain_pointing_at_it() {
+    let doc = leg(r#"{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target"}"#);
+    let mut instance = Instance::new(&doc);
+    instance.set_ik_target(0, Some([500.0, 200.0]));
+    instance.update(&doc);
+    let knee = instance.bone_world_position(doc.bone_index("shin").unwrap()).unwrap();
+    assert!(near(knee, [100.0, 200.0], 1e-3) && near(tip(&doc, &instance, "shin"), [200.0, 200.0], 1e-3));
+}
+
+#[test]
+fn mix_0_keeps_the_keyed_pose_and_a_runtime_target_replaces_the_bone() {
+    let doc = leg(r#"{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target","mix":0}"#);
+    let instance = Instance::new(&doc);
+    assert!(near(tip(&doc, &instance, "shin"), [0.0, 0.0], 1e-4), "the leg hangs straight down");
+    let doc = leg(r#"{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target"}"#);
+    let mut instance = Instance::new(&doc);
+    assert!(instance.set_ik_target(0, Some([-60.0, 80.0])));
+    assert!(!instance.set_ik_target(1, Some([0.0, 0.0])), "no second constraint");
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "shin"), [-60.0, 80.0], 1e-3));
+}
+
+#[test]
+fn ccd_brings_a_chain_within_its_tolerance_and_aim_points_a_bone() {
+    let doc = leg(
+        r#"{"name":"tail","type":"ccd","bones":["t1","t2","t3","t4"],"target":"target","iterations":50,"tolerance":0.5},
+           {"name":"look","type":"aim","bones":["thigh"],"target":"target"}"#,
+    );
+    let mut instance = Instance::new(&doc);
+    instance.set_ik_target(0, Some([60.0, 230.0]));
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "t4"), [60.0, 230.0], 0.5), "{:?}", tip(&doc, &instance, "t4"));
+    // The thigh points from the hip (0, 200) at the target (40, 40).
+    let thigh = instance.world(doc.bone_index("thigh").unwrap()).unwrap();
+    let angle = thigh.c.atan2(thigh.a).to_degrees();
+    assert!((angle - (-160.0f32).atan2(40.0).to_degrees()).abs() < 1e-3, "{angle}");
+}
+
+#[test]
+fn a_target_below_its_own_chain_is_refused() {
+    let err = load(
+        r#"{"format":"gelenk","version":1,
+          "bones":[{"name":"a","length":10},{"name":"b","parent":"a","x":10,"length":10},{"name":"t","parent":"b"}],
+          "ik":[{"name":"loop","type":"twoBone","bones":["a","b"],"target":"t"}]}"#,
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("ik.loop.target: the target moves with the chain it turns"), "{err}");
+    let err = load(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"a"},{"name":"b"}],
+          "ik":[{"name":"x","type":"twoBone","bones":["a","b"],"target":"nobody","mix":2}]}"#,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("ik.x.bones: 'b' is not a child of 'a'"), "{err}");
+    assert!(err.contains("ik.x.target: bone 'nobody' does not exist"), "{err}");
+    assert!(err.contains("ik.x.mix: 2; mix lies in [0, 1]"), "{err}");
+}
