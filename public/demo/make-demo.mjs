@@ -504,8 +504,13 @@ for (const [side, s] of [
     [`thigh_${side}`, "hip", [s * 26, 200], -90, 90],
     [`shin_${side}`, `thigh_${side}`, [s * 26, 110], -90, 84],
     [`foot_${side}`, `shin_${side}`, [s * 26, 26], -90, 20],
+    // Where the ankle should be: the legs' IK targets, on the ground.
+    [`ankle_target_${side}`, "root", [s * 26, 26], 0, 0],
   );
 }
+
+// What the right hand reaches for when a page aims its IK (at the wrist in the setup pose).
+BONES.push(["reach_target_right", "root", [58, 183], 0, 0]);
 
 /** Part name → world centre, on-screen box size, and how to draw it. */
 const PARTS = {
@@ -646,6 +651,20 @@ const bump = (t, start) => {
   return u < 0.5 ? Math.sin(TAU * u) : 0;
 };
 
+/**
+ * Where a leg's keys put the ankle with the hip at rest, as an offset from the setup
+ * ankle: the IK target of a foot that stays on the ground while the hip bobs and sways,
+ * and lifts as the leg's keys lift it.
+ */
+function ankleOffset(side, leg, t) {
+  const [, , [hx, hy]] = boneByName.get(`thigh_${side}`);
+  const thigh = -90 + leg.thigh(t);
+  const [kx, ky] = rotate(90 * leg.thighScale(t), 0, thigh);
+  const [ax, ay] = rotate(84 * leg.shinScale(t), 0, thigh + leg.shin(t));
+  const [, , [sx, sy]] = boneByName.get(`ankle_target_${side}`);
+  return [hx + kx + ax - sx, hy + ky + ay - sy];
+}
+
 function walk() {
   const bones = {};
   // Seen from the front, a step is a leg that lifts and foreshortens: the thigh and shin
@@ -656,14 +675,15 @@ function walk() {
   ]) {
     const lift = (t) => bump(t, start);
     const otherLift = (t) => bump(t, 0.5 - start);
-    bones[`thigh_${side}`] = {
-      rotate: valueKeys((t) => -s * 6 * lift(t)),
-      scale: vectorKeys((t) => [1 - 0.22 * lift(t), 1]),
+    const leg = {
+      thigh: (t) => -s * 6 * lift(t),
+      thighScale: (t) => 1 - 0.22 * lift(t),
+      shin: (t) => s * 4 * lift(t),
+      shinScale: (t) => 1 - 0.12 * lift(t),
     };
-    bones[`shin_${side}`] = {
-      rotate: valueKeys((t) => s * 4 * lift(t)),
-      scale: vectorKeys((t) => [1 - 0.12 * lift(t), 1]),
-    };
+    bones[`thigh_${side}`] = { rotate: valueKeys(leg.thigh), scale: vectorKeys((t) => [leg.thighScale(t), 1]) };
+    bones[`shin_${side}`] = { rotate: valueKeys(leg.shin), scale: vectorKeys((t) => [leg.shinScale(t), 1]) };
+    bones[`ankle_target_${side}`] = { translate: vectorKeys((t) => ankleOffset(side, leg, t)) };
     // Each arm swings out while the opposite leg lifts; the forearm follows a little late.
     bones[`upper_arm_${side}`] = { rotate: valueKeys((t) => -s * 14 * otherLift(t)) };
     bones[`forearm_${side}`] = { rotate: valueKeys((t) => -s * 10 * otherLift(t - 0.125)) };
@@ -711,14 +731,15 @@ function run() {
     const otherLift = (u) => bump(u, 0.5 - start);
     // The lifted leg foreshortens hard (thigh to 0.62) with the knee well out; the
     // standing leg gives a little (the thigh to 0.95) as it takes the weight.
-    bones[`thigh_${side}`] = {
-      rotate: values((u) => -s * 13 * lift(u)),
-      scale: vectors((u) => [1 - 0.38 * lift(u) - 0.05 * otherLift(u), 1]),
+    const leg = {
+      thigh: (u) => -s * 13 * lift(u),
+      thighScale: (u) => 1 - 0.38 * lift(u) - 0.05 * otherLift(u),
+      shin: (u) => s * 10 * lift(u),
+      shinScale: (u) => 1 - 0.2 * lift(u),
     };
-    bones[`shin_${side}`] = {
-      rotate: values((u) => s * 10 * lift(u)),
-      scale: vectors((u) => [1 - 0.2 * lift(u), 1]),
-    };
+    bones[`thigh_${side}`] = { rotate: values(leg.thigh), scale: vectors((u) => [leg.thighScale(u), 1]) };
+    bones[`shin_${side}`] = { rotate: values(leg.shin), scale: vectors((u) => [leg.shinScale(u), 1]) };
+    bones[`ankle_target_${side}`] = { translate: vectors((u) => ankleOffset(side, leg, u)) };
     // Arms held a little out, elbows bent in towards the body; each arm swings out while
     // the opposite leg lifts, and the elbow bends further as it does, a little late.
     bones[`upper_arm_${side}`] = { rotate: values((u) => -s * (8 + 24 * otherLift(u))) };
@@ -878,6 +899,27 @@ async function main() {
     images: DRAW_ORDER.map((name) => ({ name })),
     events: [{ name: "step" }],
     animations: [walk(), run(), wave()],
+    // The legs reach their ankle targets (stretching or compressing a little as the hip
+    // bobs, so the feet stay planted); the right arm can reach for a point (mix 0 until a
+    // page aims it, as the editor does while its hand target is dragged).
+    ik: [
+      ...["left", "right"].map((side) => ({
+        name: `leg_${side}`,
+        type: "twoBone",
+        bones: [`thigh_${side}`, `shin_${side}`],
+        target: `ankle_target_${side}`,
+        stretch: true,
+        compress: true,
+      })),
+      {
+        name: "reach_right",
+        type: "twoBone",
+        bones: ["upper_arm_right", "forearm_right"],
+        target: "reach_target_right",
+        mix: 0,
+        bend: "negative",
+      },
+    ],
     // Speed 0 walks, speed 1 runs; in between, the two blend in normalised time.
     blendSpaces: [
       {

@@ -63,7 +63,7 @@ fn the_committed_demo_file_is_packed_from_its_source() {
 fn validate_accepts_the_demo() {
     let out = gelenk(&["validate", demo().to_str().unwrap()]);
     assert!(out.status.success());
-    assert!(String::from_utf8_lossy(&out.stdout).contains("ok (18 bones, 13 slots"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("ok (21 bones, 13 slots"));
 }
 
 #[test]
@@ -108,15 +108,18 @@ fn pose_prints_world_matrices_that_follow_the_animation() {
         pose["bones"].as_array().unwrap().iter().find(|b| b["name"] == name).unwrap().clone()
     };
     let early = pose_at("0.25");
-    assert_eq!(early["bones"].as_array().unwrap().len(), 18);
+    assert_eq!(early["bones"].as_array().unwrap().len(), 21);
     let root = bone(&early, "root");
     for (key, want) in [("a", 1.0), ("b", 0.0), ("c", 0.0), ("d", 1.0), ("x", 0.0), ("y", 0.0)] {
         assert_eq!(root[key].as_f64().unwrap(), want, "root.{key}");
     }
-    // At 0.25 s the left thigh is lifted and shortened (scale 0.78 along the bone).
-    let thigh = bone(&early, "thigh_left");
-    let length = thigh["a"].as_f64().unwrap().hypot(thigh["c"].as_f64().unwrap());
-    assert!((length - 0.78).abs() < 1e-3, "thigh x-axis length {length}");
+    // The poses include the IK: at 0.25 s the left ankle (the foot's origin) is on its
+    // target, lifted off the ground (y = 26).
+    let (foot, target) = (bone(&early, "foot_left"), bone(&early, "ankle_target_left"));
+    for key in ["x", "y"] {
+        assert!((foot[key].as_f64().unwrap() - target[key].as_f64().unwrap()).abs() < 1e-3, "{key}");
+    }
+    assert!(target["y"].as_f64().unwrap() > 40.0);
     let late = pose_at("0.75");
     assert_ne!(bone(&early, "hand_right")["x"], bone(&late, "hand_right")["x"]);
 }

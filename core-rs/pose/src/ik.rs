@@ -35,10 +35,16 @@ fn turn(local: &mut Transform, parent: &Affine, world_angle: f32, mix: f32) {
     local.rotation = mix_angle(local.rotation, solved, mix);
 }
 
-/// Solves `constraint` towards `target` (world), turning the chain's local transforms in
-/// `locals`; `world` holds the already updated transforms (the chain's parent).
-pub fn solve(constraint: &IkConstraint, target: [f32; 2], bones: &[Bone], locals: &mut [Transform], world: &[Affine]) {
-    let mix = constraint.mix;
+/// Solves `constraint` towards `target` (world) with `mix`, turning the chain's local
+/// transforms in `locals`; `world` holds the already updated transforms (the chain's parent).
+pub fn solve(
+    constraint: &IkConstraint,
+    target: [f32; 2],
+    mix: f32,
+    bones: &[Bone],
+    locals: &mut [Transform],
+    world: &[Affine],
+) {
     if mix <= 0.0 || !(target[0].is_finite() && target[1].is_finite()) {
         return;
     }
@@ -74,7 +80,8 @@ pub fn solve(constraint: &IkConstraint, target: [f32; 2], bones: &[Bone], locals
             let lower_world = world_of(&upper_world, lower_bone, locals);
             let origin = [upper_world.x, upper_world.y];
             let elbow = [lower_world.x, lower_world.y];
-            let tip = point(&lower_world, bones.get(lower_bone).map_or(0.0, |b| b.length), 0.0);
+            let lower_length = bones.get(lower_bone).map_or(0.0, |b| b.length);
+            let tip = point(&lower_world, lower_length, 0.0);
             let pose = two_bone(&TwoBone {
                 origin,
                 upper: distance(origin, elbow),
@@ -99,7 +106,16 @@ pub fn solve(constraint: &IkConstraint, target: [f32; 2], bones: &[Bone], locals
             let upper_world = world_of(&parent, upper_bone, locals);
             if let Some(local) = locals.get_mut(lower_bone) {
                 turn(local, &upper_world, pose.upper_angle + pose.lower_angle - lower_offset, mix);
-                local.scale_x *= scale;
+            }
+            // The lower bone inherits the upper one's new scale: measure its length now and
+            // scale it to the length wanted.
+            if scale != 1.0 {
+                let lower_world = world_of(&upper_world, lower_bone, locals);
+                let now = distance([lower_world.x, lower_world.y], point(&lower_world, lower_length, 0.0));
+                let wanted = distance(elbow, tip) * scale;
+                if let Some(local) = locals.get_mut(lower_bone).filter(|_| now > 1e-6) {
+                    local.scale_x *= wanted / now;
+                }
             }
         }
         IkKind::Ccd => {

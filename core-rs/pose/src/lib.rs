@@ -29,6 +29,8 @@ pub struct Instance {
     skin: Option<usize>,
     /// Per IK constraint, a world point that replaces its target bone (set at runtime).
     ik_targets: Vec<Option<[f32; 2]>>,
+    /// Per IK constraint, its mix (the document's until set at runtime).
+    ik_mix: Vec<f32>,
 }
 
 impl Instance {
@@ -39,6 +41,7 @@ impl Instance {
             world: vec![Affine::IDENTITY; doc.bones.len()],
             skin: None,
             ik_targets: vec![None; doc.ik.len()],
+            ik_mix: doc.ik.iter().map(|k| k.mix).collect(),
         };
         instance.update(doc);
         instance
@@ -112,11 +115,26 @@ impl Instance {
                         .copied()
                         .flatten()
                         .or_else(|| self.world.get(constraint.target).map(|w| [w.x, w.y]));
+                    let mix = self.ik_mix.get(c).copied().unwrap_or(constraint.mix);
                     if let Some(target) = target {
-                        ik::solve(constraint, target, &doc.bones, &mut self.local.bones, &self.world);
+                        ik::solve(constraint, target, mix, &doc.bones, &mut self.local.bones, &self.world);
                     }
                 }
             }
+        }
+    }
+
+    /// Sets IK constraint `constraint`'s mix (clamped to 0–1; not finite: unchanged). False
+    /// for an unknown constraint.
+    pub fn set_ik_mix(&mut self, constraint: usize, mix: f32) -> bool {
+        match self.ik_mix.get_mut(constraint) {
+            Some(m) => {
+                if mix.is_finite() {
+                    *m = mix.clamp(0.0, 1.0);
+                }
+                true
+            }
+            None => false,
         }
     }
 

@@ -111,3 +111,26 @@ fn a_target_below_its_own_chain_is_refused() {
     assert!(err.contains("ik.x.target: bone 'nobody' does not exist"), "{err}");
     assert!(err.contains("ik.x.mix: 2; mix lies in [0, 1]"), "{err}");
 }
+
+#[test]
+fn the_demo_walks_with_its_feet_on_the_ground() {
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/demo/hero.gelenk")).unwrap();
+    let doc = Document::load(&bytes).unwrap();
+    let mut instance = Instance::new(&doc);
+    instance.set_animation(&doc, Some("walk"), true);
+    let ankle = |instance: &Instance, side: &str| tip(&doc, instance, &format!("shin_{side}"));
+    for step in 0..40 {
+        let t = step as f32 / 40.0;
+        instance.set_time(t);
+        instance.update(&doc);
+        // The left leg lifts in the first half of the cycle, the right in the second; the
+        // other stands on the ground (y = 26) however the hip bobs.
+        let (standing, lifted) = if t < 0.5 { ("right", "left") } else { ("left", "right") };
+        assert!(
+            (ankle(&instance, standing)[1] - 26.0).abs() < 0.05,
+            "{standing} at {t}: {:?}",
+            ankle(&instance, standing)
+        );
+        assert!(ankle(&instance, lifted)[1] >= 26.0 - 0.05, "{lifted} at {t}");
+    }
+}

@@ -78,6 +78,12 @@ impl Project {
         self.doc.parameters.clone()
     }
 
+    /// The IK constraints' names.
+    #[wasm_bindgen(js_name = ikNames)]
+    pub fn ik_names(&self) -> Vec<String> {
+        self.doc.ik.iter().map(|k| k.name.clone()).collect()
+    }
+
     /// Seconds, or undefined for an unknown animation.
     #[wasm_bindgen(js_name = animationDuration)]
     pub fn animation_duration(&self, name: &str) -> Option<f32> {
@@ -238,6 +244,31 @@ impl Character {
         Ok(())
     }
 
+    /// Aims the named IK constraint at a world point instead of its target bone (the
+    /// player uses it to aim a character at the pointer); takes effect on `update()`.
+    #[wasm_bindgen(js_name = setIkTarget)]
+    pub fn set_ik_target(&mut self, name: &str, x: f32, y: f32) -> Result<(), JsError> {
+        let c = self.ik_index(name)?;
+        self.instance.set_ik_target(c, Some([x, y]));
+        Ok(())
+    }
+
+    /// Returns the named IK constraint to its target bone.
+    #[wasm_bindgen(js_name = clearIkTarget)]
+    pub fn clear_ik_target(&mut self, name: &str) -> Result<(), JsError> {
+        let c = self.ik_index(name)?;
+        self.instance.set_ik_target(c, None);
+        Ok(())
+    }
+
+    /// Sets the named IK constraint's mix (0 keeps the keyed pose, 1 is the solve).
+    #[wasm_bindgen(js_name = setIkMix)]
+    pub fn set_ik_mix(&mut self, name: &str, mix: f32) -> Result<(), JsError> {
+        let c = self.ik_index(name)?;
+        self.instance.set_ik_mix(c, mix);
+        Ok(())
+    }
+
     /// Layer 0's time (seconds, or cycles for a blend space).
     #[wasm_bindgen(getter)]
     pub fn time(&self) -> f32 {
@@ -361,6 +392,10 @@ impl Character {
 }
 
 impl Character {
+    fn ik_index(&self, name: &str) -> Result<usize, JsError> {
+        self.doc.ik.iter().position(|k| k.name == name).ok_or_else(|| unknown("IK constraint", name))
+    }
+
     pub fn parts(&self) -> (&Document, &Instance) {
         (&self.doc, &self.instance)
     }

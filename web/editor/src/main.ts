@@ -2,6 +2,7 @@
 // panel beside it. Later issues add the editing panels, tools and timeline around it.
 import { Player } from "@gelenk/player";
 import { createPreviewPanel, modeLabel } from "./preview-panel.js";
+import { attachReachTool } from "./reach-tool.js";
 
 const DEMO_URL = "demo/hero.gelenk";
 
@@ -21,6 +22,7 @@ async function start(): Promise<void> {
       status.textContent = `${summary} · preview: ${modeLabel(mixer.mode)}`;
     },
   });
+  attachReachTool(viewport, player);
   let playing = true;
   const toggle = () => {
     playing = !playing;

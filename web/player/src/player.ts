@@ -123,14 +123,27 @@ export class Player {
   /** Where the character's setup pose lies on the canvas, in CSS pixels. */
   characterRect(): ScreenRect {
     const [minX, minY, maxX, maxY] = this.project.setupBounds();
+    const [left, top] = this.toScreen(minX, maxY);
+    const [right, bottom] = this.toScreen(maxX, minY);
+    return { x: left, y: top, width: right - left, height: bottom - top };
+  }
+
+  /** A world point (y up) in CSS pixels from the canvas's top left. */
+  toScreen(x: number, y: number): [number, number] {
     const dpr = this.canvas.width / Math.max(1, this.canvas.clientWidth);
-    const toCss = (x: number, y: number) => [
+    return [
       (this.canvas.width / 2 + (x - this.view.centerX) * this.view.pixelsPerUnit) / dpr,
       (this.canvas.height / 2 - (y - this.view.centerY) * this.view.pixelsPerUnit) / dpr,
     ];
-    const [left, top] = toCss(minX, maxY);
-    const [right, bottom] = toCss(maxX, minY);
-    return { x: left, y: top, width: right - left, height: bottom - top };
+  }
+
+  /** The world point under CSS pixel (x, y) from the canvas's top left (e.g. the pointer). */
+  toWorld(x: number, y: number): [number, number] {
+    const dpr = this.canvas.width / Math.max(1, this.canvas.clientWidth);
+    return [
+      this.view.centerX + (x * dpr - this.canvas.width / 2) / this.view.pixelsPerUnit,
+      this.view.centerY - (y * dpr - this.canvas.height / 2) / this.view.pixelsPerUnit,
+    ];
   }
 
   /** Stops the loop and frees the wasm objects; the player cannot be used afterwards. */
