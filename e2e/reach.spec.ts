@@ -38,3 +38,27 @@ test("dragging the hand makes the arm reach for the pointer", async ({ page }, t
   });
   expect(Math.hypot(released[0] - hand[0], released[1] - hand[1])).toBeLessThan(1.5);
 });
+
+test("the cape swings as cloth while the character walks", async ({ page }, testInfo) => {
+  await page.goto("./");
+  await page.waitForFunction(() => (window.gelenk?.player.frames ?? 0) > 3, undefined, { timeout: 30_000 });
+  const sample = () =>
+    page.evaluate(() => {
+      const player = window.gelenk?.player;
+      return { frames: player?.frames ?? 0, cape: Array.from(player?.character.slotVertices("cape") ?? []) };
+    });
+  const first = await sample();
+  await page.waitForFunction((f) => (window.gelenk?.player.frames ?? 0) > f + 20, first.frames);
+  await testInfo.attach("walking", { body: await page.screenshot(), contentType: "image/png" });
+  const later = await sample();
+  expect(later.cape.length).toBe(first.cape.length);
+  expect(later.cape.every(Number.isFinite)).toBe(true);
+  // The hem (the lowest vertices) moves from frame to frame.
+  let lowest = 0;
+  for (let i = 1; i < first.cape.length; i += 2) if (first.cape[i] < first.cape[lowest * 2 + 1]) lowest = (i - 1) / 2;
+  const moved = Math.hypot(
+    later.cape[2 * lowest] - first.cape[2 * lowest],
+    later.cape[2 * lowest + 1] - first.cape[2 * lowest + 1],
+  );
+  expect(moved).toBeGreaterThan(0.5);
+});

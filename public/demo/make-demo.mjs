@@ -850,7 +850,7 @@ function fileMesh(core, name, png, width, height) {
       Float32Array.from(segments),
     ),
   );
-  return {
+  const attachment = {
     type: "mesh",
     image: name,
     uvs: mesh.uvs.map(([u, v]) => [round(u, 5), round(v, 5)]),
@@ -868,7 +868,11 @@ function fileMesh(core, name, png, width, height) {
     }),
     hull: mesh.hull,
   };
+  return { attachment, world };
 }
+
+/** The cape hangs as cloth from the vertices along its top (its shoulders). */
+const CLOTH = { name: "cape", slot: "cape", pinnedBelowTop: 14 };
 
 async function main() {
   fs.mkdirSync(IMAGE_DIR, { recursive: true });
@@ -876,15 +880,24 @@ async function main() {
   const core = loadCoreNode().wasm;
 
   const attachments = {};
+  const cloth = [];
   for (const name of DRAW_ORDER) {
     const part = PARTS[name];
     const canvas = new Canvas(part.w + 2 * MARGIN, part.h + 2 * MARGIN);
     part.draw(canvas);
     const png = encodePng(canvas.width, canvas.height, canvas.toRgba8());
     fs.writeFileSync(path.join(IMAGE_DIR, `${name}.png`), png);
-    attachments[name] = {
-      [name]: MESHES[name] ? fileMesh(core, name, png, canvas.width, canvas.height) : fileRegion(name),
-    };
+    if (!MESHES[name]) {
+      attachments[name] = { [name]: fileRegion(name) };
+      continue;
+    }
+    const { attachment, world } = fileMesh(core, name, png, canvas.width, canvas.height);
+    attachments[name] = { [name]: attachment };
+    if (name === CLOTH.slot) {
+      const top = Math.max(...world.map(([, y]) => y));
+      const pins = world.flatMap(([, y], v) => (y >= top - CLOTH.pinnedBelowTop ? [v] : []));
+      cloth.push({ name: CLOTH.name, slot: name, attachment: name, pins });
+    }
   }
   const sortedAttachments = {};
   for (const name of Object.keys(attachments).sort()) sortedAttachments[name] = attachments[name];
@@ -902,6 +915,7 @@ async function main() {
     // The legs reach their ankle targets (stretching or compressing a little as the hip
     // bobs, so the feet stay planted); the right arm can reach for a point (mix 0 until a
     // page aims it, as the editor does while its hand target is dragged).
+    cloth,
     ik: [
       ...["left", "right"].map((side) => ({
         name: `leg_${side}`,

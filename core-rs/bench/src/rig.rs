@@ -382,6 +382,7 @@ pub fn production_rig() -> (FileDocument, Vec<Vec<u8>>) {
         animations,
         blend_spaces: Vec::new(),
         ik: Vec::new(),
+        cloth: Vec::new(),
     };
     (file, vec![png()])
 }

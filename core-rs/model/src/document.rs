@@ -249,6 +249,23 @@ pub struct Document {
     pub parameters: Vec<String>,
     /// Every (slot, mesh) that some animation deforms, each once.
     pub deform_targets: Vec<DeformTarget>,
+    /// Meshes simulated as cloth.
+    pub cloth: Vec<Cloth>,
+}
+
+/// A slot's mesh simulated as Verlet cloth (the instance holds the particles).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cloth {
+    pub name: String,
+    pub slot: usize,
+    /// Index into [`Document::attachment_names`] (a mesh in some skin for the slot).
+    pub attachment: usize,
+    /// Per vertex of the mesh: 1 when it follows the skeleton, 0 when it simulates.
+    pub pins: Vec<f32>,
+    pub gravity: [f32; 2],
+    pub wind: [f32; 2],
+    pub damping: f32,
+    pub iterations: u32,
 }
 
 impl Document {

@@ -48,6 +48,34 @@ pub struct FileDocument {
     /// Inverse kinematics constraints, evaluated between the bone updates.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub ik: Vec<FileIk>,
+    /// Meshes simulated as Verlet cloth.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cloth: Vec<FileCloth>,
+}
+
+/// A slot's mesh simulated as cloth: its vertices become particles, its triangle edges
+/// links; the pinned vertices follow the skeleton (skinned as usual), the rest hang and swing.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+pub struct FileCloth {
+    pub name: String,
+    pub slot: String,
+    /// A mesh attachment of the slot.
+    pub attachment: String,
+    /// Indices of the vertices that follow the skeleton.
+    pub pins: Vec<u32>,
+    /// Units/s², default `[0, -1000]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity: Option<[f32; 2]>,
+    /// Units/s² added to gravity, default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind: Option<[f32; 2]>,
+    /// Fraction of the velocity lost per second (0–1), default 0.8.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping: Option<f32>,
+    /// Relaxation sweeps per step (1–64), default 8.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<u32>,
 }
 
 /// Turns a chain of bones so that its tip reaches a target bone.

@@ -126,6 +126,8 @@ impl<'a> Validator<'a> {
             self.problem(path, what);
         }
         self.names("ik", file.ik.iter().map(|k| k.name.as_str()));
+        self.names("cloth", file.cloth.iter().map(|c| c.name.as_str()));
+        let cloth = file.cloth.iter().filter_map(|c| self.cloth(c, &slot_index, &skins)).collect();
         if !self.problems.is_empty() {
             return Err(LoadError::Invalid(self.problems));
         }
@@ -145,6 +147,7 @@ impl<'a> Validator<'a> {
             blend_spaces,
             parameters: self.parameters,
             deform_targets: self.deform_targets,
+            cloth,
         })
     }
 
@@ -334,6 +337,52 @@ impl<'a> Validator<'a> {
                 Skin { name: skin.name.clone(), attachments }
             })
             .collect()
+    }
+
+    /// A cloth: its slot, a mesh attachment of that slot, pins within the mesh, finite numbers.
+    fn cloth(
+        &mut self,
+        c: &crate::file::FileCloth,
+        slot_index: &HashMap<&str, usize>,
+        skins: &[Skin],
+    ) -> Option<Cloth> {
+        let path = format!("cloth.{}", c.name);
+        let Some(&slot) = slot_index.get(c.slot.as_str()) else {
+            self.problem(format!("{path}.slot"), format!("slot '{}' does not exist", c.slot));
+            return None;
+        };
+        let attachment = self.attachment_name(format!("{path}.attachment"), skins, slot, &c.attachment)?;
+        let mesh = skins.iter().find_map(|s| match s.attachments[slot].get(&attachment) {
+            Some(Attachment::Mesh(m)) => Some(m),
+            _ => None,
+        });
+        let Some(mesh) = mesh else {
+            self.problem(format!("{path}.attachment"), "cloth needs a mesh attachment");
+            return None;
+        };
+        let n = mesh.vertex_count();
+        let mut pins = vec![0.0; n];
+        for &p in &c.pins {
+            match pins.get_mut(p as usize) {
+                Some(w) => *w = 1.0,
+                None => self.problem(format!("{path}.pins"), format!("vertex {p} does not exist; the mesh has {n}")),
+            }
+        }
+        if c.pins.is_empty() {
+            self.problem(format!("{path}.pins"), "pin at least one vertex, or the cloth falls away");
+        }
+        let gravity = c.gravity.unwrap_or([0.0, -1000.0]);
+        let wind = c.wind.unwrap_or([0.0, 0.0]);
+        let damping = c.damping.unwrap_or(0.8);
+        self.finite(&path, &[gravity[0], gravity[1], wind[0], wind[1], damping]);
+        if !(0.0..=1.0).contains(&damping) {
+            self.problem(format!("{path}.damping"), format!("{damping}; damping lies in [0, 1]"));
+        }
+        let iterations = c.iterations.unwrap_or(8);
+        if !(1..=64).contains(&iterations) {
+            self.problem(format!("{path}.iterations"), format!("{iterations}; 1 to 64"));
+        }
+        Some(Cloth { name: c.name.clone(), slot, attachment, pins, gravity, wind, damping, iterations })
     }
 
     /// The deform target of a slot's mesh (registered on first use): the attachment must be

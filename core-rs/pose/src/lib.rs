@@ -4,6 +4,7 @@
 //! 4.2's inherit modes) into a flat buffer that callers (wasm, the renderer) read in place.
 
 mod affine;
+mod cloth;
 mod geometry;
 mod ik;
 mod query;
@@ -31,6 +32,10 @@ pub struct Instance {
     ik_targets: Vec<Option<[f32; 2]>>,
     /// Per IK constraint, its mix (the document's until set at runtime).
     ik_mix: Vec<f32>,
+    /// The document's cloth meshes, simulated.
+    cloth: Vec<cloth::ClothRun>,
+    /// Seconds advanced since the cloth last stepped.
+    cloth_time: f32,
 }
 
 impl Instance {
@@ -42,8 +47,11 @@ impl Instance {
             skin: None,
             ik_targets: vec![None; doc.ik.len()],
             ik_mix: doc.ik.iter().map(|k| k.mix).collect(),
+            cloth: Vec::new(),
+            cloth_time: 0.0,
         };
         instance.update(doc);
+        instance.cloth = doc.cloth.iter().filter_map(|c| cloth::ClothRun::new(doc, c, &instance.world)).collect();
         instance
     }
 
@@ -85,6 +93,22 @@ impl Instance {
     /// Moves every layer forward by `dt` seconds (firing events into the mixer).
     pub fn advance(&mut self, doc: &Document, dt: f32) {
         self.mixer.advance(doc, dt);
+        if dt.is_finite() {
+            self.cloth_time += dt.abs();
+        }
+    }
+
+    /// Puts every cloth back at rest on the current pose (after a cut or a jump the
+    /// simulation should not carry over).
+    pub fn reset_cloth(&mut self, doc: &Document) {
+        for run in &mut self.cloth {
+            run.reset(doc, &self.world);
+        }
+    }
+
+    /// The simulated vertices of a slot's attachment, when it is a cloth.
+    pub fn cloth_vertices(&self, slot: usize, attachment: usize) -> Option<&[[f32; 2]]> {
+        self.cloth.iter().find_map(|c| c.vertices(slot, attachment))
     }
 
     pub fn skin(&self) -> Option<usize> {
@@ -121,6 +145,10 @@ impl Instance {
                     }
                 }
             }
+        }
+        let dt = std::mem::take(&mut self.cloth_time);
+        for run in &mut self.cloth {
+            run.step(doc, &self.world, dt);
         }
     }
 

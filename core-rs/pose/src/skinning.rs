@@ -35,6 +35,11 @@ pub fn shown<'d>(
             Some(Shown { image: region.image, uvs: &REGION_UVS, triangles: &REGION_TRIANGLES })
         }
         Attachment::Mesh(mesh) => {
+            // A cloth draws its particles; other meshes are deformed and skinned.
+            if let Some(cloth) = instance.cloth_vertices(slot, name) {
+                vertices.extend_from_slice(cloth);
+                return Some(Shown { image: mesh.image, uvs: &mesh.uvs, triangles: &mesh.triangles });
+            }
             let deform =
                 doc.deform_target(slot, name).and_then(|t| instance.local().deform.get(t.start..t.start + t.len));
             mesh_vertices(instance.world_transforms(), bone, mesh, deform, vertices);

@@ -261,6 +261,12 @@ impl Character {
         Ok(())
     }
 
+    /// Puts every cloth back at rest on the current pose (after a cut or a jump).
+    #[wasm_bindgen(js_name = resetCloth)]
+    pub fn reset_cloth(&mut self) {
+        self.instance.reset_cloth(&self.doc);
+    }
+
     /// Sets the named IK constraint's mix (0 keeps the keyed pose, 1 is the solve).
     #[wasm_bindgen(js_name = setIkMix)]
     pub fn set_ik_mix(&mut self, name: &str, mix: f32) -> Result<(), JsError> {
