@@ -8,7 +8,8 @@ pub const USAGE: &str = "\
 usage:
   gelenk validate FILE.gelenk
   gelenk pose FILE.gelenk [--animation NAME] [--time SECONDS] [--json] [--vertices]
-              (--vertices: every visible slot's world vertices after deform and skinning)
+              [--frames N --fps F]   (world matrices after IK and cloth; --vertices: every
+              visible slot's world vertices; --frames: N frames played at F per second)
   gelenk mesh IMAGE.png [--alpha-threshold 0-255] [--padding PX] [--detail PX] [--density PX]
               -o MESH.json   (a triangle mesh from the image's alpha, in pixels, y down)
   gelenk render FILE.gelenk [--animation NAME] [--time SECONDS] [--width W] [--height H]
@@ -34,7 +35,7 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
     let (command, rest) = argv.split_first().ok_or_else(|| CliError::Usage("no command given".into()))?;
     match command.as_str() {
         "validate" => validate(&Args::parse(rest, &[], &[])?),
-        "pose" => pose(&Args::parse(rest, &["--animation", "--time"], &["--json", "--vertices"])?),
+        "pose" => pose(&Args::parse(rest, &["--animation", "--time", "--frames", "--fps"], &["--json", "--vertices"])?),
         "mesh" => crate::mesh::mesh(&Args::parse(
             rest,
             &["--alpha-threshold", "--padding", "--detail", "--density", "-o"],
@@ -101,42 +102,71 @@ fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
 }
 
 fn pose(args: &Args) -> Result<(), CliError> {
-    let (doc, instance) = posed(args)?;
-    if args.flag("--json") {
-        let bones: Vec<serde_json::Value> = doc
-            .bones
-            .iter()
-            .zip(instance.world_transforms())
-            .map(|(bone, w)| {
-                serde_json::json!({
-                    "name": bone.name, "a": w.a, "b": w.b, "c": w.c, "d": w.d, "x": w.x, "y": w.y
-                })
-            })
-            .collect();
-        let mut out = serde_json::json!({
-            "animation": args.get("--animation"),
-            "time": instance.time(),
-            "bones": bones,
-        });
-        if args.flag("--vertices") {
-            out["slots"] = slot_vertices(&doc, &instance).into();
+    let (doc, mut instance) = posed(args)?;
+    let frames: u32 = args.number("--frames", 1)?;
+    let fps: f32 = args.number("--fps", 60.0)?;
+    if !(1..=100_000).contains(&frames) || !(fps.is_finite() && fps > 0.0) {
+        return Err(CliError::Usage("--frames must be 1–100000 and --fps a positive number".into()));
+    }
+    // Frame 0 is the pose at --time; each further frame plays 1 / fps seconds on, stepping
+    // the cloth with it.
+    let mut poses = Vec::with_capacity(frames as usize);
+    for frame in 0..frames {
+        if frame > 0 {
+            instance.advance(&doc, 1.0 / fps);
+            instance.mixer_mut().clear_events();
+            instance.update(&doc);
         }
+        poses.push(pose_report(args, &doc, &instance));
+    }
+    if args.flag("--json") {
+        let out = if frames == 1 { poses.remove(0) } else { serde_json::json!({ "fps": fps, "frames": poses }) };
         println!("{out:#}");
     } else {
-        println!("{:<24} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}", "bone", "a", "b", "c", "d", "x", "y");
-        for (bone, w) in doc.bones.iter().zip(instance.world_transforms()) {
-            println!(
-                "{:<24} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>10.3} {:>10.3}",
-                bone.name, w.a, w.b, w.c, w.d, w.x, w.y
-            );
-        }
-        if args.flag("--vertices") {
-            for slot in slot_vertices(&doc, &instance) {
-                println!("{slot}");
+        for (frame, pose) in poses.iter().enumerate() {
+            if frames > 1 {
+                println!("frame {frame} (time {})", pose["time"]);
             }
+            print_pose(pose);
         }
     }
     Ok(())
+}
+
+/// One pose as JSON: the world transform of every bone, and with `--vertices` every
+/// visible slot's world vertices.
+fn pose_report(args: &Args, doc: &Document, instance: &Instance) -> serde_json::Value {
+    let bones: Vec<serde_json::Value> = doc
+        .bones
+        .iter()
+        .zip(instance.world_transforms())
+        .map(|(bone, w)| serde_json::json!({ "name": bone.name, "a": w.a, "b": w.b, "c": w.c, "d": w.d, "x": w.x, "y": w.y }))
+        .collect();
+    let mut out = serde_json::json!({ "animation": args.get("--animation"), "time": instance.time(), "bones": bones });
+    if args.flag("--vertices") {
+        out["slots"] = slot_vertices(doc, instance).into();
+    }
+    out
+}
+
+fn print_pose(pose: &serde_json::Value) {
+    println!("{:<24} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}", "bone", "a", "b", "c", "d", "x", "y");
+    let number = |b: &serde_json::Value, k: &str| b[k].as_f64().unwrap_or(f64::NAN);
+    for b in pose["bones"].as_array().into_iter().flatten() {
+        println!(
+            "{:<24} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>10.3} {:>10.3}",
+            b["name"].as_str().unwrap_or(""),
+            number(b, "a"),
+            number(b, "b"),
+            number(b, "c"),
+            number(b, "d"),
+            number(b, "x"),
+            number(b, "y")
+        );
+    }
+    for slot in pose["slots"].as_array().into_iter().flatten() {
+        println!("{slot}");
+    }
 }
 
 /// Every visible slot in draw order with its world vertices (a region's four corners).

@@ -222,3 +222,31 @@ fn mesh_explains_an_empty_image_and_bad_parameters() {
     let run = gelenk(&["mesh", &png.to_string_lossy(), "--padding", "-3", "-o", &out.to_string_lossy()]);
     assert_eq!(run.status.code(), Some(2), "{}", String::from_utf8_lossy(&run.stderr));
 }
+
+#[test]
+fn pose_frames_play_the_animation_and_step_the_cloth() {
+    let demo = demo();
+    let out = gelenk(&[
+        "pose",
+        &demo.to_string_lossy(),
+        "--animation",
+        "walk",
+        "--frames",
+        "31",
+        "--fps",
+        "30",
+        "--json",
+        "--vertices",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let frames = json["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 31);
+    assert!((frames[30]["time"].as_f64().unwrap() - 1.0).abs() < 1e-4, "30 frames at 30 fps play one second");
+    let cape = |f: &serde_json::Value| {
+        f["slots"].as_array().unwrap().iter().find(|s| s["slot"] == "cape").unwrap()["vertices"].clone()
+    };
+    assert_ne!(cape(&frames[10]), cape(&frames[30]), "the cloth moves on");
+    let bad = gelenk(&["pose", &demo.to_string_lossy(), "--frames", "0"]);
+    assert_eq!(bad.status.code(), Some(2));
+}
