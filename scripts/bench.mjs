@@ -277,6 +277,31 @@ for (const m of report.meshGeneration) {
   rows.push([`PNG decode ${m.size}² (RGBA), native`, `${m.decodeMs.toFixed(1)} ms`, "reported apart from generation"]);
 }
 
+// IK solves and cloth steps (native; the timing programs live with their crates).
+for (const [crate, example] of [
+  ["gelenk-ik", "ik_timing"],
+  ["gelenk-cloth", "cloth_timing"],
+]) {
+  step(`timing ${example} (cargo run --profile ${profile} -p ${crate} --example ${example})`);
+  const result = spawnSync("cargo", ["run", "-q", "--profile", profile, "-p", crate, "--example", example], {
+    cwd: coreRs,
+    encoding: "utf8",
+    stdio: ["ignore", "pipe", "inherit"],
+  });
+  if (result.status !== 0) throw new Error(`${example} exited with ${result.status}`);
+  for (const line of result.stdout.trim().split("\n")) {
+    const r = JSON.parse(line);
+    if (r.solver === "twoBone") rows.push(["IK two-bone solve, native", `${r.nsPerSolve.toFixed(0)} ns`, "median"]);
+    else if (r.solver === "ccd") {
+      const what = `IK CCD solve (${r.bones} bones, ${r.iterations} iterations${r.limits ? ", limits" : ""}), native`;
+      rows.push([what, `${(r.nsPerSolve / 1000).toFixed(2)} µs`, "median"]);
+    } else if (r.particles) {
+      const what = `cloth step (${r.particles} particles, ${r.links} links, ${r.iterations} iterations), native`;
+      rows.push([what, `${r.msPerStep.toFixed(3)} ms`, `median; best ${r.minMsPerStep.toFixed(3)} ms`]);
+    }
+  }
+}
+
 const widths = [0, 1, 2].map((c) =>
   Math.max(...rows.map((r) => r[c].length), ["benchmark", "value", "note"][c].length),
 );
