@@ -105,7 +105,7 @@ fn pose(args: &Args) -> Result<(), CliError> {
     let (doc, mut instance) = posed(args)?;
     let frames: u32 = args.number("--frames", 1)?;
     let fps: f32 = args.number("--fps", 60.0)?;
-    if !(1..=100_000).contains(&frames) || !(fps.is_finite() && fps > 0.0) {
+    if !((1..=100_000).contains(&frames) && fps.is_finite() && fps > 0.0) {
         return Err(CliError::Usage("--frames must be 1–100000 and --fps a positive number".into()));
     }
     // Frame 0 is the pose at --time; each further frame plays 1 / fps seconds on, stepping
