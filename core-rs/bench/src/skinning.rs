@@ -3,34 +3,13 @@
 //! times [`skin_vertices`] on it natively and writes it with [`Workload::to_bytes`] so that
 //! `scripts/bench.mjs` times the identical data in wasm.
 
+use crate::rig::Rng;
 use gelenk_model::{SkinWeights, Transform};
 use gelenk_pose::{skin_vertices, Affine};
 use std::time::{Duration, Instant};
 
 pub const BONES: usize = 70;
 pub const VERTICES: usize = 20_000;
-
-/// SplitMix64 (as in `rig.rs`): the same sequence on every machine.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    fn range(&mut self, lo: f32, hi: f32) -> f32 {
-        lo + (hi - lo) * ((self.next_u64() >> 40) as f32 / (1u64 << 24) as f32)
-    }
-
-    /// Uniform in `0..n`.
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-}
 
 /// Bone world transforms and the weights that skin a mesh over them.
 pub struct Workload {
@@ -55,20 +34,20 @@ impl Workload {
                 ..Transform::default()
             });
             let placed = match i.checked_sub(1) {
-                Some(last) => world[rng.below(last + 1)].then(&local),
+                Some(last) => world[rng.int(0, last)].then(&local),
                 None => local,
             };
             world.push(placed);
         }
         let mut skin = SkinWeights { starts: vec![0], ..SkinWeights::default() };
         for _ in 0..vertices {
-            let count = match rng.below(10) {
+            let count = match rng.int(0, 9) {
                 0 => 1,
                 1 | 2 => 2,
                 3..=5 => 3,
                 _ => 4,
             };
-            let first = rng.below(bones.max(1));
+            let first = rng.int(0, bones.max(1) - 1);
             let raw: Vec<f32> = (0..count).map(|_| rng.range(0.1, 1.0)).collect();
             let total: f32 = raw.iter().sum();
             for (k, w) in raw.iter().enumerate() {
