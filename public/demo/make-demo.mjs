@@ -931,7 +931,7 @@ async function main() {
         bones: ["upper_arm_right", "forearm_right"],
         target: "reach_target_right",
         mix: 0,
-        bend: "negative",
+        bend: "positive",
       },
     ],
     // Speed 0 walks, speed 1 runs; in between, the two blend in normalised time.
