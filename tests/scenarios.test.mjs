@@ -100,6 +100,9 @@ function wasm(steps) {
 }
 
 for (const name of readdirSync(scenarioDir).filter((f) => f.endsWith(".json"))) {
+  // To 1e-5 relative to the value (and absolute below 1): world positions of a few hundred
+  // units have a float spacing above 1e-5, and the IK's trigonometry (the platform's libm
+  // natively, Rust's in wasm) may round the last bit differently.
   test(`scenario ${name}: wasm in Node matches native to 1e-5`, () => {
     const path = `${scenarioDir}${name}`;
     const steps = JSON.parse(readFileSync(path, "utf8")).steps;
@@ -110,11 +113,12 @@ for (const name of readdirSync(scenarioDir).filter((f) => f.endsWith(".json"))) 
     expected.samples.forEach((sample, s) => {
       sample.bones.forEach((bone, b) => {
         bone.forEach((value, k) => {
-          worst = Math.max(worst, Math.abs(value - actual.samples[s].bones[b][k]));
+          const difference = Math.abs(value - actual.samples[s].bones[b][k]) / Math.max(1, Math.abs(value));
+          worst = Math.max(worst, difference);
         });
       });
     });
-    assert.ok(worst <= 1e-5, `largest difference ${worst}`);
+    assert.ok(worst <= 1e-5, `largest relative difference ${worst}`);
     assert.deepEqual(actual.events, expected.events);
   });
 }
