@@ -416,6 +416,20 @@ function drawHead(c) {
   detail(c, hairInner, intersect(ring(-4, 10, 40, 2.2), rightOf(-30), leftOf(0)), HAIR.light, 0.8);
 }
 
+/** A plait hanging from under the hair: lobes alternating side to side, a gold tie, a tuft. */
+function drawBraid(c) {
+  const lobes = [0, 1, 2, 3, 4, 5].map((k) => ellipse((k % 2 ? 1 : -1) * 2.5, -44 + k * 13, 8.5, 8.5));
+  const tuft = intersect(ellipse(0, 43, 7, 8.5), below(36));
+  const inner = shape(c, union(...lobes, tuft), HAIR, { shadow: [3, 2], light: [2, 2] });
+  // The crossing strands.
+  for (let k = 0; k < 6; k++) {
+    const y = -44 + k * 13;
+    const s = k % 2 ? 1 : -1;
+    detail(c, inner, capsule(-s * 6.5, y - 5, s * 5, y + 5, 0.9), HAIR.line, 0.55);
+  }
+  shape(c, roundRect(0, 34, 7, 3, 1.5), GOLD, { shadow: [1, 1], light: [1, 1], outline: 1 });
+}
+
 /** A vertical capsule of width w filling a box of height h, in the given palette. */
 function drawLimb(c, w, h, pal, extra) {
   const r = w / 2;
@@ -492,7 +506,26 @@ const BONES = [
   ["head", "torso", [0, 330], 90, 100],
   ["cape", "torso", [0, 328], -90, 100],
   ["cape_tip", "cape", [0, 228], -90, 100],
+  ...braidBones(),
 ];
+
+/**
+ * A braid from under the hair on the viewer's left: four links in a gentle S (a chain
+ * held straight could not bend towards a target on its own line), and the point it hangs
+ * towards, a little within its reach (a CCD chain follows it).
+ */
+function braidBones() {
+  const bones = [];
+  let [x, y] = [-36, 356];
+  [-96, -87, -84, -93].forEach((rotation, i) => {
+    const name = `braid_${i + 1}`;
+    bones.push([name, i ? `braid_${i}` : "head", [x, y], rotation, 25]);
+    x += 25 * Math.cos((rotation * Math.PI) / 180);
+    y += 25 * Math.sin((rotation * Math.PI) / 180);
+  });
+  bones.push(["braid_target", "torso", [-36, 257.5], 0, 0]);
+  return bones;
+}
 for (const [side, s] of [
   ["left", -1],
   ["right", 1],
@@ -517,6 +550,7 @@ const PARTS = {
   cape: { c: [0, 225], w: 170, h: 210, draw: drawCape },
   torso: { c: [0, 265], w: 100, h: 150, draw: drawTorso },
   head: { c: [0, 382], w: 88, h: 100, draw: drawHead },
+  braid: { c: [-36, 306], w: 24, h: 104, draw: drawBraid, bone: "braid_1" },
 };
 for (const [side, s] of [
   ["left", -1],
@@ -545,6 +579,7 @@ const DRAW_ORDER = [
   "hand_left",
   "arm_right",
   "hand_right",
+  "braid",
   "head",
 ];
 
@@ -695,6 +730,9 @@ function walk() {
   // The cape lags behind the body's sway.
   bones.cape = { rotate: valueKeys((t) => 4 * sin(t - 0.125)) };
   bones.cape_tip = { rotate: valueKeys((t) => 7 * sin(t - 0.25)) };
+  // The braid's tip swings sideways after the sway, and the chain follows it (the target
+  // hangs from the torso, whose y axis points to the viewer's left).
+  bones.braid_target = { translate: vectorKeys((t) => [0, -6 * sin(t - 0.3)]) };
   return { name: "walk", duration: DURATION, bones: sortedBones(bones), events: footsteps(DURATION) };
 }
 
@@ -752,6 +790,7 @@ function run() {
   bones.head = { rotate: values((u) => -6 * sin(u)) };
   bones.cape = { rotate: values((u) => 8 * sin(u - 0.125)) };
   bones.cape_tip = { rotate: values((u) => 14 * sin(u - 0.25)) };
+  bones.braid_target = { translate: vectors((u) => [0, -11 * sin(u - 0.3)]) };
   return { name: "run", duration: RUN_DURATION, bones: sortedBones(bones), events: footsteps(RUN_DURATION) };
 }
 
@@ -820,6 +859,7 @@ function wave() {
 const MESHES = {
   torso: { bones: ["hip", "torso"], density: 14 },
   cape: { bones: ["cape", "cape_tip"], density: 14 },
+  braid: { bones: ["braid_1", "braid_2", "braid_3", "braid_4"], density: 5 },
   arm_left: { bones: ["upper_arm_left", "forearm_left"], density: 6 },
   arm_right: { bones: ["upper_arm_right", "forearm_right"], density: 6 },
 };
@@ -925,6 +965,21 @@ async function main() {
         stretch: true,
         compress: true,
       })),
+      {
+        name: "braid",
+        type: "ccd",
+        bones: ["braid_1", "braid_2", "braid_3", "braid_4"],
+        target: "braid_target",
+        iterations: 50,
+        // CCD pulls a nearly straight chain in slowly, so it may sweep often (4 links are
+        // cheap); the first link turns freely under the hair, the others at most 35°.
+        limits: [
+          [-180, 180],
+          [-35, 35],
+          [-35, 35],
+          [-35, 35],
+        ],
+      },
       {
         name: "reach_right",
         type: "twoBone",

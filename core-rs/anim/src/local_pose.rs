@@ -1,7 +1,7 @@
 //! The local (parent-relative) pose of one instance: what timelines and the mixer write.
 
 use crate::sample::{lerp, lerp_angle, sample, Interpolate};
-use gelenk_model::{Animation, DeformTimeline, Document, Property, Segment, Transform};
+use gelenk_model::{Animation, DeformTimeline, Document, IkValue, Property, Segment, Transform};
 
 /// A slot's animated state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -12,6 +12,8 @@ pub struct SlotPose {
     pub dark: [f32; 3],
     /// Index into the document's attachment names; `None` shows nothing.
     pub attachment: Option<usize>,
+    /// Gaussian blur radius in document units.
+    pub blur: f32,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -23,6 +25,8 @@ pub struct LocalPose {
     /// Mesh vertex offsets of every deform target (see `Document::deform_targets`);
     /// zero in the setup pose.
     pub deform: Vec<[f32; 2]>,
+    /// Per IK constraint, its mix and bend direction.
+    pub ik: Vec<IkValue>,
 }
 
 impl LocalPose {
@@ -32,10 +36,16 @@ impl LocalPose {
             slots: doc
                 .slots
                 .iter()
-                .map(|s| SlotPose { color: s.color, dark: s.dark.unwrap_or([0.0; 3]), attachment: s.attachment })
+                .map(|s| SlotPose {
+                    color: s.color,
+                    dark: s.dark.unwrap_or([0.0; 3]),
+                    attachment: s.attachment,
+                    blur: s.blur,
+                })
                 .collect(),
             draw_order: (0..doc.slots.len()).collect(),
             deform: vec![[0.0; 2]; doc.deform_len()],
+            ik: doc.ik.iter().map(|c| IkValue { mix: c.mix, bend: c.bend }).collect(),
         }
     }
 
@@ -45,11 +55,12 @@ impl LocalPose {
         self.slots.clone_from(&other.slots);
         self.draw_order.clone_from(&other.draw_order);
         self.deform.clone_from(&other.deform);
+        self.ik.clone_from(&other.ik);
     }
 
     /// Moves towards `other` by `x` (0: unchanged, 1: `other`) for the bones in `mask`,
-    /// and, when `slots` says that slot state may differ, for their slots (attachments and
-    /// draw order switch at the halfway point).
+    /// and, when `slots` says that the rest may differ, for their slots, deforms and IK
+    /// constraints (attachments, draw order and bend directions switch at the halfway point).
     pub fn mix_towards(&mut self, other: &LocalPose, x: f32, mask: Mask<'_>, slots: bool, doc: &Document) {
         match mask.0 {
             None => {
@@ -71,6 +82,7 @@ impl LocalPose {
             if mask.has(slot_bone(i)) {
                 a.color = Interpolate::interpolate(a.color, b.color, x);
                 a.dark = Interpolate::interpolate(a.dark, b.dark, x);
+                a.blur = lerp(a.blur, b.blur, x);
                 if x >= 0.5 {
                     a.attachment = b.attachment;
                 }
@@ -85,7 +97,20 @@ impl LocalPose {
                 *a = Interpolate::interpolate(*a, *b, x);
             }
         }
+        for (c, (a, b)) in self.ik.iter_mut().zip(&other.ik).enumerate() {
+            if mask.has(ik_bone(doc, c)) {
+                a.mix = lerp(a.mix, b.mix, x);
+                if x >= 0.5 {
+                    a.bend = b.bend;
+                }
+            }
+        }
     }
+}
+
+/// The bone whose mask decides whether a layer drives IK constraint `c`: its chain's root.
+pub fn ik_bone(doc: &Document, c: usize) -> usize {
+    doc.ik.get(c).and_then(|k| k.bones.first()).copied().unwrap_or(0)
 }
 
 /// Which bones a layer affects: all, or those marked `true` (by bone index).
@@ -163,9 +188,19 @@ pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &
         if let Some(dark) = sample(&timeline.dark, time) {
             state.dark = dark;
         }
+        if let Some(blur) = sample(&timeline.blur, time) {
+            state.blur = blur;
+        }
         let keys = &timeline.attachment;
         if let Some(k) = crate::sample::key_at(keys.len(), |i| keys[i].time, time) {
             state.attachment = keys[k].name;
+        }
+    }
+    for timeline in &animation.ik {
+        if let (true, Some(value)) = (mask.has(ik_bone(doc, timeline.ik)), sample(&timeline.keys, time)) {
+            if let Some(state) = pose.ik.get_mut(timeline.ik) {
+                *state = value;
+            }
         }
     }
     for timeline in &animation.deform {

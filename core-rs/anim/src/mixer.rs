@@ -4,7 +4,7 @@
 //! difference from the setup pose), weighted, and crossfade to a new animation.
 
 use crate::blend::blend_weights;
-use crate::local_pose::{apply_animation, LocalPose, Mask};
+use crate::local_pose::{apply_animation, ik_bone, LocalPose, Mask};
 use gelenk_model::{BlendSpace, Document, Transform};
 use std::collections::VecDeque;
 
@@ -107,7 +107,8 @@ struct Scratch {
     weights: Vec<f32>,
     /// The setup pose, copied at the start of every frame.
     setup: LocalPose,
-    /// Per animation: whether it keys slots, deforms or draw order (if not, mixing skips them).
+    /// Per animation: whether it keys slots, deforms, draw order or IK (if not, mixing
+    /// skips them).
     keys_slots: Vec<bool>,
 }
 
@@ -144,7 +145,9 @@ impl Mixer {
                 keys_slots: doc
                     .animations
                     .iter()
-                    .map(|a| !a.slots.is_empty() || !a.draw_order.is_empty() || !a.deform.is_empty())
+                    .map(|a| {
+                        !a.slots.is_empty() || !a.draw_order.is_empty() || !a.deform.is_empty() || !a.ik.is_empty()
+                    })
                     .collect(),
             },
         }
@@ -639,7 +642,8 @@ impl Frame<'_> {
     }
 }
 
-/// Adds `weight × (result − setup)` to `pose` for the masked bones: an additive layer.
+/// Adds `weight × (result − setup)` to `pose` for the masked bones, their deforms and
+/// IK mixes (the sum is clamped to 0–1 when solving): an additive layer.
 fn add_difference(doc: &Document, pose: &mut LocalPose, result: &LocalPose, weight: f32, mask: Mask<'_>) {
     for (i, ((p, r), bone)) in pose.bones.iter_mut().zip(&result.bones).zip(&doc.bones).enumerate() {
         if !mask.has(i) {
@@ -663,6 +667,11 @@ fn add_difference(doc: &Document, pose: &mut LocalPose, result: &LocalPose, weig
         for (p, r) in pose.deform[range.clone()].iter_mut().zip(&result.deform[range]) {
             p[0] += weight * r[0];
             p[1] += weight * r[1];
+        }
+    }
+    for (c, ((p, r), setup)) in pose.ik.iter_mut().zip(&result.ik).zip(&doc.ik).enumerate() {
+        if mask.has(ik_bone(doc, c)) {
+            p.mix += weight * (r.mix - setup.mix);
         }
     }
 }

@@ -58,6 +58,13 @@ impl<const N: usize> Interpolate for [f32; N] {
     }
 }
 
+/// The mix interpolates; the bend direction holds until the next key.
+impl Interpolate for gelenk_model::IkValue {
+    fn interpolate(a: Self, b: Self, x: f32) -> Self {
+        Self { mix: lerp(a.mix, b.mix, x), bend: a.bend }
+    }
+}
+
 /// The index of the last key at or before `time`, if any.
 pub fn key_at(len: usize, time_of: impl Fn(usize) -> f32, time: f32) -> Option<usize> {
     // Binary search for the first key strictly after `time`.

@@ -392,3 +392,24 @@ fn a_delay_after_a_blend_space_is_counted_in_seconds() {
     assert_eq!(mixer.source(0), Some(SWING), "switched 0.4 s in");
     assert!((mixer.time(0).unwrap() - 0.05).abs() < 1e-5, "{:?}", mixer.time(0));
 }
+
+#[test]
+fn a_keyed_blur_interpolates_and_crossfades_like_a_colour() {
+    let file: FileDocument = serde_json::from_str(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"root"}],
+            "slots":[{"name":"glow","bone":"root","blur":1}],
+            "animations":[
+              {"name":"pulse","duration":1,"slots":{"glow":{"blur":[{"time":0,"value":0},{"time":1,"value":4}]}}},
+              {"name":"still","duration":1,"slots":{"glow":{"blur":[{"time":0,"value":8}]}}}]}"#,
+    )
+    .unwrap();
+    let doc = Document::from_file(file, &[]).unwrap();
+    assert_eq!(LocalPose::setup(&doc).slots[0].blur, 1.0, "the setup radius");
+    let mut mixer = playing(&doc, Source::Animation(0), false);
+    mixer.seek(0, 0.5);
+    assert!((pose(&doc, &mut mixer).slots[0].blur - 2.0).abs() < 1e-6);
+    mixer.set(&doc, 0, Source::Animation(1), PlayOptions { mix: 1.0, ..PlayOptions::default() });
+    mixer.advance(&doc, 0.5);
+    // Half way through the crossfade from pulse (now at 1.0 → 4) to still (8).
+    assert!((pose(&doc, &mut mixer).slots[0].blur - 6.0).abs() < 1e-4, "{}", pose(&doc, &mut mixer).slots[0].blur);
+}

@@ -331,6 +331,7 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
         deform: BTreeMap::new(),
         draw_order: Vec::new(),
         events: Vec::new(),
+        ik: BTreeMap::new(),
     }
 }
 

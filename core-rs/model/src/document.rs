@@ -141,6 +141,22 @@ pub struct SlotTimeline {
     pub color: Vec<Key<[f32; 4]>>,
     pub dark: Vec<Key<[f32; 3]>>,
     pub attachment: Vec<AttachmentKey>,
+    pub blur: Vec<Key<f32>>,
+}
+
+/// The keyable state of an IK constraint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IkValue {
+    pub mix: f32,
+    pub bend: crate::IkBend,
+}
+
+/// Keys of one IK constraint: the mix interpolates by the curves, the bend holds.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct IkTimeline {
+    /// Index into [`Document::ik`].
+    pub ik: usize,
+    pub keys: Vec<Key<IkValue>>,
 }
 
 /// A mesh that some animation deforms: a slot and attachment name, and where its offsets
@@ -206,6 +222,7 @@ pub struct Animation {
     pub deform: Vec<DeformTimeline>,
     pub draw_order: Vec<DrawOrderKey>,
     pub events: Vec<EventKey>,
+    pub ik: Vec<IkTimeline>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -311,6 +311,23 @@ pub struct FileAnimation {
     pub draw_order: Vec<FileDrawOrderKey>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub events: Vec<FileEventKey>,
+    /// IK constraint name → keyed mix and bend direction.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub ik: BTreeMap<String, Vec<FileIkKey>>,
+}
+
+/// An IK constraint's mix (interpolated by the curve) and bend direction (held until the
+/// next key) from `time` on; either defaults to the constraint's own.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FileIkKey {
+    pub time: f32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bend: Option<IkBend>,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub curve: FileCurve,
 }
 
 /// Offsets added to a mesh's vertices before skinning: one per vertex of an unweighted
@@ -390,6 +407,9 @@ pub struct FileSlotTimelines {
     pub dark: Vec<FileColorKey>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub attachment: Vec<FileAttachmentKey>,
+    /// The blur radius in document units.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub blur: Vec<FileValueKey>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

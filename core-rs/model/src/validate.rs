@@ -23,6 +23,14 @@ const MAX_MAGNITUDE: f32 = 1e6;
 /// More problems than this are summarised, so a broken file gives a readable message.
 const MAX_PROBLEMS: usize = 50;
 
+/// Name → index maps that animations refer through.
+struct Names<'a> {
+    bones: &'a HashMap<&'a str, usize>,
+    slots: &'a HashMap<&'a str, usize>,
+    events: &'a HashMap<&'a str, usize>,
+    ik: &'a HashMap<&'a str, usize>,
+}
+
 pub(crate) struct Validator<'a> {
     file: &'a FileDocument,
     images: &'a [ImageAsset],
@@ -101,6 +109,7 @@ impl<'a> Validator<'a> {
         self.names("skins", file.skins.iter().map(|s| s.name.as_str()));
         let animation_index = self.names("animations", file.animations.iter().map(|a| a.name.as_str()));
         self.names("blendSpaces", file.blend_spaces.iter().map(|b| b.name.as_str()));
+        let ik_index = self.names("ik", file.ik.iter().map(|k| k.name.as_str()));
 
         let bones = self.bones(&bone_index);
         let update_order = self.update_order(&bones);
@@ -117,7 +126,10 @@ impl<'a> Validator<'a> {
         let animations = file
             .animations
             .iter()
-            .map(|a| self.animation(a, &bone_index, &slot_index, &event_index, &events, &skins))
+            .map(|a| {
+                let names = Names { bones: &bone_index, slots: &slot_index, events: &event_index, ik: &ik_index };
+                self.animation(a, &names, &events, &skins)
+            })
             .collect();
         let blend_spaces = self.blend_spaces(&animation_index);
         let mut found = Vec::new();
@@ -125,7 +137,6 @@ impl<'a> Validator<'a> {
         for (path, what) in found {
             self.problem(path, what);
         }
-        self.names("ik", file.ik.iter().map(|k| k.name.as_str()));
         self.names("cloth", file.cloth.iter().map(|c| c.name.as_str()));
         let cloth = file.cloth.iter().filter_map(|c| self.cloth(c, &slot_index, &skins)).collect();
         if !self.problems.is_empty() {
@@ -600,9 +611,7 @@ impl<'a> Validator<'a> {
     fn animation(
         &mut self,
         anim: &crate::file::FileAnimation,
-        bone_index: &HashMap<&str, usize>,
-        slot_index: &HashMap<&str, usize>,
-        event_index: &HashMap<&str, usize>,
+        names: &Names<'_>,
         events: &[EventDef],
         skins: &[Skin],
     ) -> Animation {
@@ -610,7 +619,7 @@ impl<'a> Validator<'a> {
         let mut bones = BoneChannels::default();
         for (bone_name, t) in &anim.bones {
             let path = format!("{base}.bones.{bone_name}");
-            let Some(&bone) = bone_index.get(bone_name.as_str()) else {
+            let Some(&bone) = names.bones.get(bone_name.as_str()) else {
                 self.problem(path, "no bone has this name");
                 continue;
             };
@@ -628,7 +637,7 @@ impl<'a> Validator<'a> {
         let mut slots = Vec::with_capacity(anim.slots.len());
         for (slot_name, t) in &anim.slots {
             let path = format!("{base}.slots.{slot_name}");
-            let Some(&slot) = slot_index.get(slot_name.as_str()) else {
+            let Some(&slot) = names.slots.get(slot_name.as_str()) else {
                 self.problem(path, "no slot has this name");
                 continue;
             };
@@ -651,22 +660,28 @@ impl<'a> Validator<'a> {
                 attachment.push(AttachmentKey { time: k.time, name });
             }
             attachment.sort_by(|a, b| a.time.total_cmp(&b.time));
+            let blur = self.value_keys(&format!("{path}.blur"), &t.blur);
+            if let Some((i, k)) = blur.iter().enumerate().find(|(_, k)| k.value < 0.0) {
+                self.problem(format!("{path}.blur[{i}].value"), format!("{}; a blur radius is not negative", k.value));
+            }
             slots.push(SlotTimeline {
                 slot,
                 color: self.color_keys(&format!("{path}.color"), &t.color, true),
                 dark,
                 attachment,
+                blur,
             });
         }
         let mut draw_order = Vec::with_capacity(anim.draw_order.len());
         for (i, k) in anim.draw_order.iter().enumerate() {
             let path = format!("{base}.drawOrder[{i}]");
             self.time(path.clone(), k.time);
-            let order = k.order.as_ref().map(|names| {
-                let order: Vec<usize> = names.iter().filter_map(|n| slot_index.get(n.as_str()).copied()).collect();
+            let order = k.order.as_ref().map(|order_names| {
+                let order: Vec<usize> =
+                    order_names.iter().filter_map(|n| names.slots.get(n.as_str()).copied()).collect();
                 let mut seen = vec![false; self.file.slots.len()];
-                let complete = order.len() == names.len()
-                    && names.len() == self.file.slots.len()
+                let complete = order.len() == order_names.len()
+                    && order_names.len() == self.file.slots.len()
                     && order.iter().all(|&s| !std::mem::replace(&mut seen[s], true));
                 if !complete {
                     self.problem(format!("{path}.order"), "must name every slot exactly once");
@@ -680,7 +695,7 @@ impl<'a> Validator<'a> {
         for (i, k) in anim.events.iter().enumerate() {
             let path = format!("{base}.events[{i}]");
             self.time(path.clone(), k.time);
-            let Some(&event) = event_index.get(k.name.as_str()) else {
+            let Some(&event) = names.events.get(k.name.as_str()) else {
                 self.problem(format!("{path}.name"), format!("event '{}' is not defined in events", k.name));
                 continue;
             };
@@ -696,17 +711,45 @@ impl<'a> Validator<'a> {
             });
         }
         keyed_events.sort_by(|a, b| a.time.total_cmp(&b.time));
+        let mut ik = Vec::with_capacity(anim.ik.len());
+        for (name, keys) in &anim.ik {
+            let path = format!("{base}.ik.{name}");
+            let Some((index, constraint)) = names.ik.get(name.as_str()).and_then(|&i| Some((i, self.file.ik.get(i)?)))
+            else {
+                self.problem(path, "no IK constraint has this name");
+                continue;
+            };
+            let keys = keys
+                .iter()
+                .enumerate()
+                .map(|(i, k)| {
+                    let key_path = format!("{path}[{i}]");
+                    let mix = k.mix.unwrap_or(constraint.mix);
+                    if !(0.0..=1.0).contains(&mix) {
+                        self.problem(format!("{key_path}.mix"), format!("{mix}; mix lies in [0, 1]"));
+                    }
+                    let value = IkValue { mix, bend: k.bend.unwrap_or(constraint.bend) };
+                    self.key(&key_path, k.time, &[mix], value, &k.curve)
+                })
+                .collect();
+            ik.push(IkTimeline { ik: index, keys: sorted(keys) });
+        }
         if self.keys > MAX_KEYS {
             self.problem(&base, format!("the document has more than {MAX_KEYS} keys"));
         }
-        let last_key =
-            std::iter::once(bones.last_time())
-                .chain(slots.iter().flat_map(|t| {
-                    [last_time(&t.color), last_time(&t.dark), t.attachment.last().map_or(0.0, |k| k.time)]
-                }))
-                .chain(draw_order.last().map(|k| k.time))
-                .chain(keyed_events.last().map(|k| k.time))
-                .fold(0.0f32, f32::max);
+        let last_key = std::iter::once(bones.last_time())
+            .chain(slots.iter().flat_map(|t| {
+                [
+                    last_time(&t.color),
+                    last_time(&t.dark),
+                    last_time(&t.blur),
+                    t.attachment.last().map_or(0.0, |k| k.time),
+                ]
+            }))
+            .chain(ik.iter().map(|t| last_time(&t.keys)))
+            .chain(draw_order.last().map(|k| k.time))
+            .chain(keyed_events.last().map(|k| k.time))
+            .fold(0.0f32, f32::max);
         let duration = anim.duration.unwrap_or(last_key);
         if !duration.is_finite() || duration < 0.0 {
             self.problem(format!("{base}.duration"), format!("{duration}; it must be finite and not negative"));
@@ -714,7 +757,7 @@ impl<'a> Validator<'a> {
         let mut deform = Vec::new();
         for (slot_name, meshes) in &anim.deform {
             let path = format!("{base}.deform.{slot_name}");
-            let Some(&slot) = slot_index.get(slot_name.as_str()) else {
+            let Some(&slot) = names.slots.get(slot_name.as_str()) else {
                 self.problem(path, "no slot has this name");
                 continue;
             };
@@ -728,7 +771,7 @@ impl<'a> Validator<'a> {
         }
         let last_deform = deform.iter().filter_map(|t| t.keys.last()).map(|k| k.time).fold(0.0f32, f32::max);
         let duration = if anim.duration.is_none() { duration.max(last_deform) } else { duration };
-        Animation { name: anim.name.clone(), duration, bones, slots, deform, draw_order, events: keyed_events }
+        Animation { name: anim.name.clone(), duration, bones, slots, deform, draw_order, events: keyed_events, ik }
     }
 
     fn blend_spaces(&mut self, animation_index: &HashMap<&str, usize>) -> Vec<BlendSpace> {

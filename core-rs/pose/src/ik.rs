@@ -5,7 +5,7 @@
 
 use crate::{child_world, Affine};
 use gelenk_ik::{aim, ccd, local_rotation, mix_angle, two_bone, Bend, Ccd, Joint, TwoBone};
-use gelenk_model::{Bone, IkBend, IkConstraint, IkKind, Transform};
+use gelenk_model::{Bone, IkBend, IkConstraint, IkKind, IkValue, Transform};
 
 /// The longest CCD chain (the document validation's limit).
 const MAX_CHAIN: usize = 64;
@@ -35,16 +35,18 @@ fn turn(local: &mut Transform, parent: &Affine, world_angle: f32, mix: f32) {
     local.rotation = mix_angle(local.rotation, solved, mix);
 }
 
-/// Solves `constraint` towards `target` (world) with `mix`, turning the chain's local
-/// transforms in `locals`; `world` holds the already updated transforms (the chain's parent).
+/// Solves `constraint` towards `target` (world) with the animated mix and bend in
+/// `state`, turning the chain's local transforms in `locals`; `world` holds the already
+/// updated transforms (the chain's parent).
 pub fn solve(
     constraint: &IkConstraint,
     target: [f32; 2],
-    mix: f32,
+    state: IkValue,
     bones: &[Bone],
     locals: &mut [Transform],
     world: &[Affine],
 ) {
+    let mix = state.mix;
     if mix <= 0.0 || !(target[0].is_finite() && target[1].is_finite()) {
         return;
     }
@@ -87,7 +89,7 @@ pub fn solve(
                 upper: distance(origin, elbow),
                 lower: distance(elbow, tip),
                 target,
-                bend: match constraint.bend {
+                bend: match state.bend {
                     IkBend::Positive => Bend::Positive,
                     IkBend::Negative => Bend::Negative,
                 },

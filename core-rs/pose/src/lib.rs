@@ -30,8 +30,8 @@ pub struct Instance {
     skin: Option<usize>,
     /// Per IK constraint, a world point that replaces its target bone (set at runtime).
     ik_targets: Vec<Option<[f32; 2]>>,
-    /// Per IK constraint, its mix (the document's until set at runtime).
-    ik_mix: Vec<f32>,
+    /// Per IK constraint, a mix that replaces the animated one (set at runtime).
+    ik_mix: Vec<Option<f32>>,
     /// The document's cloth meshes, simulated.
     cloth: Vec<cloth::ClothRun>,
     /// Seconds advanced since the cloth last stepped.
@@ -46,7 +46,7 @@ impl Instance {
             world: vec![Affine::IDENTITY; doc.bones.len()],
             skin: None,
             ik_targets: vec![None; doc.ik.len()],
-            ik_mix: doc.ik.iter().map(|k| k.mix).collect(),
+            ik_mix: vec![None; doc.ik.len()],
             cloth: Vec::new(),
             cloth_time: 0.0,
         };
@@ -139,9 +139,13 @@ impl Instance {
                         .copied()
                         .flatten()
                         .or_else(|| self.world.get(constraint.target).map(|w| [w.x, w.y]));
-                    let mix = self.ik_mix.get(c).copied().unwrap_or(constraint.mix);
+                    let Some(mut state) = self.local.ik.get(c).copied() else { continue };
+                    if let Some(mix) = self.ik_mix.get(c).copied().flatten() {
+                        state.mix = mix;
+                    }
+                    state.mix = state.mix.clamp(0.0, 1.0);
                     if let Some(target) = target {
-                        ik::solve(constraint, target, mix, &doc.bones, &mut self.local.bones, &self.world);
+                        ik::solve(constraint, target, state, &doc.bones, &mut self.local.bones, &self.world);
                     }
                 }
             }
@@ -152,13 +156,15 @@ impl Instance {
         }
     }
 
-    /// Sets IK constraint `constraint`'s mix (clamped to 0–1; not finite: unchanged). False
-    /// for an unknown constraint.
-    pub fn set_ik_mix(&mut self, constraint: usize, mix: f32) -> bool {
+    /// Overrides IK constraint `constraint`'s animated mix (clamped to 0–1; not finite:
+    /// unchanged); `None` returns it to the animation. False for an unknown constraint.
+    pub fn set_ik_mix(&mut self, constraint: usize, mix: Option<f32>) -> bool {
         match self.ik_mix.get_mut(constraint) {
             Some(m) => {
-                if mix.is_finite() {
-                    *m = mix.clamp(0.0, 1.0);
+                match mix {
+                    Some(mix) if mix.is_finite() => *m = Some(mix.clamp(0.0, 1.0)),
+                    Some(_) => {}
+                    None => *m = None,
                 }
                 true
             }

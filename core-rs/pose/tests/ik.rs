@@ -13,6 +13,10 @@ fn load(json: &str) -> Result<Document, LoadError> {
 
 /// A leg hanging from a hip: thigh (100) and shin (100), a foot target bone on the root.
 fn leg(ik: &str) -> Document {
+    leg_animated(ik, "[]")
+}
+
+fn leg_animated(ik: &str, animations: &str) -> Document {
     load(&format!(
         r#"{{"format":"gelenk","version":1,
           "bones":[{{"name":"root"}},{{"name":"hip","parent":"root","y":200}},
@@ -22,7 +26,7 @@ fn leg(ik: &str) -> Document {
             {{"name":"t1","parent":"root","x":10,"y":300,"length":30}},
             {{"name":"t2","parent":"t1","x":30,"length":30}},{{"name":"t3","parent":"t2","x":30,"length":30}},
             {{"name":"t4","parent":"t3","x":30,"length":30}}],
-          "ik":[{ik}]}}"#
+          "ik":[{ik}], "animations":{animations}}}"#
     ))
     .unwrap()
 }
@@ -74,6 +78,54 @@ fn mix_0_keeps_the_keyed_pose_and_a_runtime_target_replaces_the_bone() {
     assert!(!instance.set_ik_target(1, Some([0.0, 0.0])), "no second constraint");
     instance.update(&doc);
     assert!(near(tip(&doc, &instance, "shin"), [-60.0, 80.0], 1e-3));
+}
+
+#[test]
+fn keyed_mix_and_bend_drive_the_solve_and_a_runtime_mix_overrides_them() {
+    let doc = leg_animated(
+        r#"{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target"}"#,
+        r#"[{"name":"reach","ik":{"leg":[{"time":0,"mix":0},{"time":1,"mix":1,"bend":"negative"}]}}]"#,
+    );
+    let mut instance = Instance::new(&doc);
+    assert!(instance.set_animation(&doc, Some("reach"), false));
+    let knee = |instance: &Instance| instance.bone_world_position(doc.bone_index("shin").unwrap()).unwrap();
+    let side = |k: [f32; 2]| 40.0 * (k[1] - 200.0) + 160.0 * k[0];
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "shin"), [0.0, 0.0], 1e-4), "mix 0 at the first key");
+    instance.set_time(0.5);
+    instance.update(&doc);
+    let half = tip(&doc, &instance, "shin");
+    assert!(!near(half, [0.0, 0.0], 1.0) && !near(half, [40.0, 40.0], 1.0), "half way: {half:?}");
+    let positive_side = side(knee(&instance));
+    instance.set_time(1.0);
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "shin"), [40.0, 40.0], 1e-3), "mix 1 at the last key");
+    assert!(side(knee(&instance)) * positive_side < 0.0, "the last key bends the other way");
+    instance.set_time(0.0);
+    assert!(instance.set_ik_mix(0, Some(1.0)));
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "shin"), [40.0, 40.0], 1e-3), "the runtime mix wins");
+    instance.set_ik_mix(0, None);
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "shin"), [0.0, 0.0], 1e-4), "and hands back to the keys");
+}
+
+#[test]
+fn ik_keys_name_an_existing_constraint_and_a_mix_in_range() {
+    let ik = r#"{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target"}"#;
+    let load_with = |animations: &str| {
+        let file: FileDocument = serde_json::from_str(&format!(
+            r#"{{"format":"gelenk","version":1,"bones":[{{"name":"root"}},{{"name":"thigh","parent":"root","length":100}},
+              {{"name":"shin","parent":"thigh","x":100,"length":100}},{{"name":"target","parent":"root"}}],
+              "ik":[{ik}],"animations":{animations}}}"#
+        ))
+        .unwrap();
+        Document::from_file(file, &[]).unwrap_err().to_string()
+    };
+    let unknown = load_with(r#"[{"name":"a","ik":{"arm":[{"time":0,"mix":1}]}}]"#);
+    assert!(unknown.contains("animations.a.ik.arm: no IK constraint has this name"), "{unknown}");
+    let out_of_range = load_with(r#"[{"name":"a","ik":{"leg":[{"time":0,"mix":1.5}]}}]"#);
+    assert!(out_of_range.contains("animations.a.ik.leg[0].mix"), "{out_of_range}");
 }
 
 #[test]
@@ -133,4 +185,24 @@ fn the_demo_walks_with_its_feet_on_the_ground() {
         );
         assert!(ankle(&instance, lifted)[1] >= 26.0 - 0.05, "{lifted} at {t}");
     }
+}
+
+#[test]
+fn the_demo_braid_follows_its_swinging_target() {
+    let bytes = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/../../public/demo/hero.gelenk")).unwrap();
+    let doc = Document::load(&bytes).unwrap();
+    let mut instance = Instance::new(&doc);
+    instance.set_animation(&doc, Some("walk"), true);
+    let target = doc.bone_index("braid_target").unwrap();
+    let mut tips = Vec::new();
+    for step in 0..20 {
+        instance.set_time(step as f32 / 20.0);
+        instance.update(&doc);
+        let goal = instance.bone_world_position(target).unwrap();
+        let end = tip(&doc, &instance, "braid_4");
+        assert!(near(end, goal, 1.5), "at step {step}: tip {end:?}, target {goal:?}");
+        tips.push(end[0]);
+    }
+    let swing = tips.iter().copied().fold(f32::MIN, f32::max) - tips.iter().copied().fold(f32::MAX, f32::min);
+    assert!(swing > 5.0, "the braid swings ({swing} units)");
 }

@@ -267,9 +267,10 @@ impl Character {
         self.instance.reset_cloth(&self.doc);
     }
 
-    /// Sets the named IK constraint's mix (0 keeps the keyed pose, 1 is the solve).
+    /// Overrides the named IK constraint's animated mix (0 keeps the keyed pose, 1 is the
+    /// solve); `undefined` returns it to the animation.
     #[wasm_bindgen(js_name = setIkMix)]
-    pub fn set_ik_mix(&mut self, name: &str, mix: f32) -> Result<(), JsError> {
+    pub fn set_ik_mix(&mut self, name: &str, mix: Option<f32>) -> Result<(), JsError> {
         let c = self.ik_index(name)?;
         self.instance.set_ik_mix(c, mix);
         Ok(())

@@ -40,7 +40,7 @@ export function attachReachTool(canvas: HTMLCanvasElement, player: Player): Reac
   const release = () => {
     if (!tool.active) return;
     tool.active = false;
-    player.character.setIkMix(CONSTRAINT, 0);
+    player.character.setIkMix(CONSTRAINT, undefined);
     player.character.clearIkTarget(CONSTRAINT);
   };
   canvas.addEventListener("pointerup", release);
