@@ -42,6 +42,8 @@ async function showSetupPose(page: Page): Promise<void> {
     const player = window.gelenk?.player;
     player?.pause();
     player?.seek(0);
+    // The cape is cloth: put it back at rest, or a swing in progress reaches past the bounds.
+    player?.character.resetCloth();
     return player?.frames ?? 0;
   });
   await page.waitForFunction((seen) => (window.gelenk?.player.frames ?? 0) > seen + 2, frames);

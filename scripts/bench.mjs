@@ -277,7 +277,29 @@ for (const m of report.meshGeneration) {
   rows.push([`PNG decode ${m.size}² (RGBA), native`, `${m.decodeMs.toFixed(1)} ms`, "reported apart from generation"]);
 }
 
-// IK solves and cloth steps (native; the timing programs live with their crates).
+// IK solves and cloth steps: natively (the timing programs live with their crates) and in
+// wasm on the same workloads (gelenk_ik::workload, gelenk_cloth::workload).
+const ikBench = new core.wasm.IkBench();
+/** Median milliseconds per call of `run(1)`, over RUNS runs of a calibrated count. */
+const wasmMs = (run) => {
+  const passes = calibrate(run);
+  const times = [];
+  for (let r = 0; r < RUNS; r++) {
+    const start = performance.now();
+    run(passes);
+    times.push((performance.now() - start) / passes);
+  }
+  return median(times);
+};
+const wasmNsPerSolve = (run) => (wasmMs(run) * 1e6) / ikBench.targets;
+const wasmClothMs = (particles) => {
+  const cloth = new core.wasm.ClothBench(Math.round(Math.sqrt(particles)));
+  try {
+    return wasmMs((n) => cloth.run(n));
+  } finally {
+    cloth.free();
+  }
+};
 for (const [crate, example] of [
   ["gelenk-ik", "ik_timing"],
   ["gelenk-cloth", "cloth_timing"],
@@ -291,16 +313,24 @@ for (const [crate, example] of [
   if (result.status !== 0) throw new Error(`${example} exited with ${result.status}`);
   for (const line of result.stdout.trim().split("\n")) {
     const r = JSON.parse(line);
-    if (r.solver === "twoBone") rows.push(["IK two-bone solve, native", `${r.nsPerSolve.toFixed(0)} ns`, "median"]);
-    else if (r.solver === "ccd") {
-      const what = `IK CCD solve (${r.bones} bones, ${r.iterations} iterations${r.limits ? ", limits" : ""}), native`;
-      rows.push([what, `${(r.nsPerSolve / 1000).toFixed(2)} µs`, "median"]);
+    if (r.solver === "twoBone") {
+      rows.push(["IK two-bone solve, native", `${r.nsPerSolve.toFixed(0)} ns`, "median"]);
+      const ns = wasmNsPerSolve((n) => ikBench.twoBone(n));
+      rows.push(["IK two-bone solve, wasm in Node", `${ns.toFixed(0)} ns`, "median"]);
+    } else if (r.solver === "ccd") {
+      const what = `IK CCD solve (${r.bones} bones, ${r.iterations} iterations${r.limits ? ", limits" : ""})`;
+      rows.push([`${what}, native`, `${(r.nsPerSolve / 1000).toFixed(2)} µs`, "median"]);
+      const ns = wasmNsPerSolve((n) => ikBench.ccd(r.limits, n));
+      rows.push([`${what}, wasm in Node`, `${(ns / 1000).toFixed(2)} µs`, "median"]);
     } else if (r.particles) {
-      const what = `cloth step (${r.particles} particles, ${r.links} links, ${r.iterations} iterations), native`;
-      rows.push([what, `${r.msPerStep.toFixed(3)} ms`, `median; best ${r.minMsPerStep.toFixed(3)} ms`]);
+      const what = `cloth step (${r.particles} particles, ${r.links} links, ${r.iterations} iterations)`;
+      rows.push([`${what}, native`, `${r.msPerStep.toFixed(3)} ms`, `median; best ${r.minMsPerStep.toFixed(3)} ms`]);
+      rows.push([`${what}, wasm in Node`, `${wasmClothMs(r.particles).toFixed(3)} ms`, "median"]);
     }
   }
 }
+
+ikBench.free();
 
 const widths = [0, 1, 2].map((c) =>
   Math.max(...rows.map((r) => r[c].length), ["benchmark", "value", "note"][c].length),

@@ -14,6 +14,10 @@ usage:
               -o MESH.json   (a triangle mesh from the image's alpha, in pixels, y down)
   gelenk render FILE.gelenk [--animation NAME] [--time SECONDS] [--width W] [--height H]
                 [--background transparent|RRGGBB] -o OUT.png
+                [--frames N [--fps F] -o DIR]   (DIR/frame-0000.png …: N frames played at F per
+                second from --time, all framed alike)
+                [--frames N [--fps F] --sheet -o SHEET.png]   (the frames in one grid, and
+                SHEET.json beside it with each frame's rectangle and the fps)
   gelenk simulate FILE.gelenk SCENARIO.json   (mixer steps in, sampled world matrices out as JSON)
   gelenk pack PROJECT.json -o OUT.gelenk   (images are read from images/NAME.png beside the JSON)";
 
@@ -41,9 +45,11 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
             &["--alpha-threshold", "--padding", "--detail", "--density", "-o"],
             &[],
         )?),
-        "render" => {
-            render(&Args::parse(rest, &["--animation", "--time", "--width", "--height", "--background", "-o"], &[])?)
-        }
+        "render" => crate::render::render(&Args::parse(
+            rest,
+            &["--animation", "--time", "--width", "--height", "--background", "--frames", "--fps", "-o"],
+            &["--sheet"],
+        )?),
         "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
         "simulate" => simulate(&Args::parse(rest, &[], &[])?),
         "help" | "--help" | "-h" => {
@@ -80,7 +86,7 @@ fn validate(args: &Args) -> Result<(), CliError> {
 }
 
 /// Loads the file and poses it at `--animation` / `--time` (setup pose without them).
-fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
+pub(crate) fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
     let doc = load(args.input()?)?;
     let mut instance = Instance::new(&doc);
     if let Some(name) = args.get("--animation") {
@@ -101,24 +107,45 @@ fn posed(args: &Args) -> Result<(Document, Instance), CliError> {
     Ok((doc, instance))
 }
 
-fn pose(args: &Args) -> Result<(), CliError> {
-    let (doc, mut instance) = posed(args)?;
+/// `--frames N` (default 1, at most `max_frames`) and `--fps F` (default 60).
+pub(crate) fn frame_options(args: &Args, max_frames: u32) -> Result<(u32, f32), CliError> {
     let frames: u32 = args.number("--frames", 1)?;
     let fps: f32 = args.number("--fps", 60.0)?;
-    if !((1..=100_000).contains(&frames) && fps.is_finite() && fps > 0.0) {
-        return Err(CliError::Usage("--frames must be 1–100000 and --fps a positive number".into()));
+    if !((1..=max_frames).contains(&frames) && fps.is_finite() && fps > 0.0) {
+        return Err(CliError::Usage(format!("--frames must be 1–{max_frames} and --fps a positive number")));
     }
-    // Frame 0 is the pose at --time; each further frame plays 1 / fps seconds on, stepping
-    // the cloth with it.
-    let mut poses = Vec::with_capacity(frames as usize);
+    Ok((frames, fps))
+}
+
+/// Plays `frames` frames: frame 0 is the posed instance as it is (at --time); each further
+/// frame plays 1 / fps seconds on, stepping the cloth with it, so `each` sees what a player
+/// running at `fps` shows.
+pub(crate) fn play(
+    doc: &Document,
+    instance: &mut Instance,
+    frames: u32,
+    fps: f32,
+    mut each: impl FnMut(u32, &Instance) -> Result<(), CliError>,
+) -> Result<(), CliError> {
     for frame in 0..frames {
         if frame > 0 {
-            instance.advance(&doc, 1.0 / fps);
+            instance.advance(doc, 1.0 / fps);
             instance.mixer_mut().clear_events();
-            instance.update(&doc);
+            instance.update(doc);
         }
-        poses.push(pose_report(args, &doc, &instance));
+        each(frame, instance)?;
     }
+    Ok(())
+}
+
+fn pose(args: &Args) -> Result<(), CliError> {
+    let (doc, mut instance) = posed(args)?;
+    let (frames, fps) = frame_options(args, 100_000)?;
+    let mut poses = Vec::with_capacity(frames as usize);
+    play(&doc, &mut instance, frames, fps, |_, instance| {
+        poses.push(pose_report(args, &doc, instance));
+        Ok(())
+    })?;
     if args.flag("--json") {
         let out = if frames == 1 { poses.remove(0) } else { serde_json::json!({ "fps": fps, "frames": poses }) };
         println!("{out:#}");
@@ -181,32 +208,6 @@ fn slot_vertices(doc: &Document, instance: &Instance) -> Vec<serde_json::Value> 
             Some(serde_json::json!({ "slot": doc.slots[slot].name, "vertices": vertices }))
         })
         .collect()
-}
-
-fn parse_background(text: Option<&str>) -> Result<[f64; 4], CliError> {
-    let Some(text) = text.filter(|t| *t != "transparent") else {
-        return Ok([0.0; 4]);
-    };
-    let hex = text.trim_start_matches('#');
-    let value = u32::from_str_radix(hex, 16)
-        .ok()
-        .filter(|_| hex.len() == 6)
-        .ok_or_else(|| CliError::Usage(format!("--background expects 'transparent' or RRGGBB, got '{text}'")))?;
-    let channel = |shift: u32| f64::from((value >> shift) & 0xff) / 255.0;
-    Ok([channel(16), channel(8), channel(0), 1.0])
-}
-
-fn render(args: &Args) -> Result<(), CliError> {
-    let out = args.get("-o").ok_or_else(|| CliError::Usage("render needs -o OUT.png".into()))?;
-    let width: u32 = args.number("--width", 512)?;
-    let height: u32 = args.number("--height", 512)?;
-    if !(1..=8192).contains(&width) || !(1..=8192).contains(&height) {
-        return Err(CliError::Usage("--width and --height must be between 1 and 8192".into()));
-    }
-    let background = parse_background(args.get("--background"))?;
-    let (doc, instance) = posed(args)?;
-    let png = gelenk_render::gpu::render_png(&doc, &instance, width, height, background)?;
-    write(out, &png)
 }
 
 fn simulate(args: &Args) -> Result<(), CliError> {

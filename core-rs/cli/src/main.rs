@@ -3,6 +3,7 @@
 mod args;
 mod commands;
 mod mesh;
+mod render;
 mod simulate;
 
 use std::process::ExitCode;

@@ -63,7 +63,7 @@ fn the_committed_demo_file_is_packed_from_its_source() {
 fn validate_accepts_the_demo() {
     let out = gelenk(&["validate", demo().to_str().unwrap()]);
     assert!(out.status.success());
-    assert!(String::from_utf8_lossy(&out.stdout).contains("ok (21 bones, 13 slots"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("ok (26 bones, 14 slots"));
 }
 
 #[test]
@@ -108,7 +108,7 @@ fn pose_prints_world_matrices_that_follow_the_animation() {
         pose["bones"].as_array().unwrap().iter().find(|b| b["name"] == name).unwrap().clone()
     };
     let early = pose_at("0.25");
-    assert_eq!(early["bones"].as_array().unwrap().len(), 21);
+    assert_eq!(early["bones"].as_array().unwrap().len(), 26);
     let root = bone(&early, "root");
     for (key, want) in [("a", 1.0), ("b", 0.0), ("c", 0.0), ("d", 1.0), ("x", 0.0), ("y", 0.0)] {
         assert_eq!(root[key].as_f64().unwrap(), want, "root.{key}");

@@ -165,6 +165,16 @@ pub(crate) struct Solve {
     pub half: f32,
 }
 
+/// A stretch of the solver order: `quads` groups of four consecutive links that share no
+/// particle (solved side by side, with the same result as one after another), then
+/// `singles` links solved one by one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Block {
+    pub start: u32,
+    pub quads: u32,
+    pub singles: u32,
+}
+
 /// The immutable setup of a cloth, shared by all its instances ([`ClothState`](crate::ClothState)).
 #[derive(Debug, Clone)]
 pub struct ClothDef {
@@ -173,6 +183,7 @@ pub struct ClothDef {
     pinned: Vec<u32>,
     links: Vec<Link>,
     solve: Vec<Solve>,
+    blocks: Vec<Block>,
     tethers: Vec<Tether>,
     params: Params,
     size: f32,
@@ -330,8 +341,17 @@ impl ClothDef {
             }
         }
         let size = ((hi[0] - lo[0]) as f64).hypot((hi[1] - lo[1]) as f64) as f32;
-        let mut def =
-            Self { rest: rest.to_vec(), pin_weights, pinned, links, solve: Vec::new(), tethers, params, size };
+        let mut def = Self {
+            rest: rest.to_vec(),
+            pin_weights,
+            pinned,
+            links,
+            solve: Vec::new(),
+            blocks: Vec::new(),
+            tethers,
+            params,
+            size,
+        };
         def.build_solve();
         Ok(def)
     }
@@ -363,6 +383,7 @@ impl ClothDef {
                 }
             })
             .collect();
+        self.blocks = blocks(&self.solve);
     }
 
     /// Number of particles.
@@ -418,6 +439,10 @@ impl ClothDef {
 
     pub(crate) fn solve(&self) -> &[Solve] {
         &self.solve
+    }
+
+    pub(crate) fn blocks(&self) -> &[Block] {
+        &self.blocks
     }
 
     pub(crate) fn tethers(&self) -> &[Tether] {
@@ -498,6 +523,32 @@ fn sort_links(links: &mut [Link], n: usize, pin_weights: &[f32]) {
     order.sort_by_key(|&i| keys[i]);
     let sorted: Vec<Link> = order.iter().map(|&i| links[i]).collect();
     links.copy_from_slice(&sorted);
+}
+
+/// Splits the solver order into [`Block`]s, greedily: four links that share no particle form
+/// a quad, a link that cannot start one is solved alone. The colouring in [`sort_links`] makes
+/// nearly every link part of a quad.
+fn blocks(solve: &[Solve]) -> Vec<Block> {
+    let independent = |i: usize| {
+        solve.get(i..i + 4).is_some_and(|four| {
+            let ends: [u32; 8] = std::array::from_fn(|k| if k % 2 == 0 { four[k / 2].a } else { four[k / 2].b });
+            (0..8).all(|x| (x + 1..8).all(|y| ends[x] != ends[y]))
+        })
+    };
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < solve.len() {
+        let start = i;
+        while independent(i) {
+            i += 4;
+        }
+        let quads = (i - start) / 4;
+        while i < solve.len() && !independent(i) {
+            i += 1;
+        }
+        out.push(Block { start: start as u32, quads: quads as u32, singles: (i - start - 4 * quads) as u32 });
+    }
+    out
 }
 
 /// Tethers from every particle that is not a hard pin to its nearest hard pin along the links

@@ -29,7 +29,9 @@
 
 mod def;
 mod error;
+mod lanes;
 mod state;
+pub mod workload;
 
 pub use def::{
     ClothDef, Link, MeshOptions, Params, Stiffness, MAX_ITERATIONS, MAX_LINKS, MAX_PARTICLES, MAX_STEPS, MIN_TELEPORT,

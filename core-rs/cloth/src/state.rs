@@ -1,6 +1,7 @@
 //! One instance's particles ([`ClothState`]) and the fixed-step simulation ([`step`]).
 
 use crate::def::{Solve, Tether};
+use crate::lanes::F4;
 use crate::{ClothDef, ClothError, MAX_COORD};
 
 /// Smallest and largest skeleton scale magnitude [`step`] accepts (others are clamped).
@@ -223,7 +224,7 @@ pub fn step(
         };
         integrate(&mut state.positions, &mut state.previous, keep, accel);
         follow_pins(def, &mut state.positions, &state.pins_then, &state.pins_now, along as f32);
-        relax(&mut state.positions, def.solve(), scale, params.iterations);
+        relax(&mut state.positions, def, scale, params.iterations);
         if params.tethers {
             tether(&mut state.positions, def.tethers(), scale);
         }
@@ -256,22 +257,73 @@ fn follow_pins(def: &ClothDef, positions: &mut [[f32; 2]], then: &[[f32; 2]], no
 
 /// Gauss–Seidel (Jakobsen) relaxation: each link in turn moves its ends along the link to
 /// remove its share of the length error, weighted by inverse mass (hard pins do not move).
-fn relax(positions: &mut [[f32; 2]], solve: &[Solve], scale: f32, iterations: u32) {
+/// Four links that share no particle are solved side by side (the compiler turns the lanes
+/// into SIMD: square root and division dominate a link), with the result of solving them in
+/// turn.
+fn relax(positions: &mut [[f32; 2]], def: &ClothDef, scale: f32, iterations: u32) {
+    let solve = def.solve();
     for _ in 0..iterations {
-        for s in solve {
-            let (a, b) = (s.a as usize, s.b as usize);
-            let (pa, pb) = (positions[a], positions[b]);
-            let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
-            let length_squared = dx * dx + dy * dy;
-            if length_squared > MIN_LENGTH_SQUARED {
-                let length = length_squared.sqrt();
-                let error = length - s.rest * scale;
-                let k = (s.mid + s.half.copysign(error)) * error / length;
-                let (ka, kb) = (k * s.share, k - k * s.share);
-                positions[a] = [pa[0] + dx * ka, pa[1] + dy * ka];
-                positions[b] = [pb[0] - dx * kb, pb[1] - dy * kb];
+        for block in def.blocks() {
+            let start = block.start as usize;
+            let quads = start + 4 * block.quads as usize;
+            for quad in solve[start..quads].chunks_exact(4) {
+                relax_quad(positions, quad, scale);
+            }
+            for s in &solve[quads..quads + block.singles as usize] {
+                relax_link(positions, s, scale);
             }
         }
+    }
+}
+
+/// One link's correction factor: the share of the link vector by which its ends move, or 0
+/// for a link too short to have a direction.
+#[inline(always)]
+fn correction(s: &Solve, length_squared: f32, scale: f32) -> f32 {
+    let length = length_squared.max(MIN_LENGTH_SQUARED).sqrt();
+    let error = length - s.rest * scale;
+    let k = (s.mid + s.half.copysign(error)) * error / length;
+    if length_squared > MIN_LENGTH_SQUARED {
+        k
+    } else {
+        0.0
+    }
+}
+
+fn relax_link(positions: &mut [[f32; 2]], s: &Solve, scale: f32) {
+    let (a, b) = (s.a as usize, s.b as usize);
+    let (pa, pb) = (positions[a], positions[b]);
+    let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
+    let k = correction(s, dx * dx + dy * dy, scale);
+    let (ka, kb) = (k * s.share, k - k * s.share);
+    positions[a] = [pa[0] + dx * ka, pa[1] + dy * ka];
+    positions[b] = [pb[0] - dx * kb, pb[1] - dy * kb];
+}
+
+/// Four links with eight distinct particles, as SIMD lanes: the same arithmetic as
+/// [`relax_link`], with the sign choice and the short-link guard as selects.
+fn relax_quad(positions: &mut [[f32; 2]], quad: &[Solve], scale: f32) {
+    let [s0, s1, s2, s3] = quad else { return };
+    let links = [s0, s1, s2, s3];
+    let lanes = |f: &dyn Fn(&Solve) -> f32| F4::new(links.map(f));
+    let (ax, ay) = (lanes(&|s| positions[s.a as usize][0]), lanes(&|s| positions[s.a as usize][1]));
+    let (bx, by) = (lanes(&|s| positions[s.b as usize][0]), lanes(&|s| positions[s.b as usize][1]));
+    let (dx, dy) = (bx.sub(ax), by.sub(ay));
+    let length_squared = dx.mul(dx).add(dy.mul(dy));
+    let min = F4::splat(MIN_LENGTH_SQUARED);
+    let length = length_squared.select_gt(min, length_squared, min).sqrt();
+    let error = length.sub(lanes(&|s| s.rest).mul(F4::splat(scale)));
+    let (mid, half) = (lanes(&|s| s.mid), lanes(&|s| s.half));
+    let zero = F4::splat(0.0);
+    let stiffness = error.select_gt(zero, mid.add(half), mid.sub(half));
+    let k = length_squared.select_gt(min, stiffness.mul(error).div(length), zero);
+    let share = lanes(&|s| s.share);
+    let (ka, kb) = (k.mul(share), k.sub(k.mul(share)));
+    let (ax, ay, bx, by) = (ax.add(dx.mul(ka)), ay.add(dy.mul(ka)), bx.sub(dx.mul(kb)), by.sub(dy.mul(kb)));
+    let (ax, ay, bx, by) = (ax.to_array(), ay.to_array(), bx.to_array(), by.to_array());
+    for (l, s) in links.iter().enumerate() {
+        positions[s.a as usize] = [ax[l], ay[l]];
+        positions[s.b as usize] = [bx[l], by[l]];
     }
 }
 
@@ -369,5 +421,32 @@ fn tether(positions: &mut [[f32; 2]], tethers: &[Tether], scale: f32) {
             let f = limit / length_squared.sqrt();
             positions[t.particle as usize] = [q[0] + dx * f, q[1] + dy * f];
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::workload::SwayingSheet;
+
+    /// Solving four independent links side by side gives the bits of solving them in turn.
+    #[test]
+    fn quads_match_links_solved_one_by_one() {
+        let mut sheet = SwayingSheet::new(12).unwrap();
+        sheet.run(7).unwrap();
+        let def = sheet.def();
+        let quads: usize = def.blocks().iter().map(|b| b.quads as usize).sum();
+        assert!(quads * 4 > def.solve().len() * 3 / 4, "most links are in quads ({quads} of {})", def.solve().len());
+        let start = sheet.state().positions().to_vec();
+        let mut side_by_side = start.clone();
+        relax(&mut side_by_side, def, 1.3, 3);
+        let mut in_turn = start;
+        for _ in 0..3 {
+            for s in def.solve() {
+                relax_link(&mut in_turn, s, 1.3);
+            }
+        }
+        let bits = |p: &[[f32; 2]]| p.iter().flat_map(|q| q.map(f32::to_bits)).collect::<Vec<_>>();
+        assert_eq!(bits(&side_by_side), bits(&in_turn));
     }
 }

@@ -16,6 +16,7 @@
 mod angle;
 mod ccd;
 mod two_bone;
+pub mod workload;
 
 pub use angle::{aim, local_rotation, mix_angle};
 pub use ccd::{ccd, Ccd, CcdResult, Joint};

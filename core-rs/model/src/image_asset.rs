@@ -38,6 +38,12 @@ impl ImageAsset {
 
 /// Multiplies colour by alpha in place, rounding to nearest: the renderer blends
 /// premultiplied colour everywhere so filtered edges show no dark or white fringe.
+///
+/// No edge bleeding (copying opaque colour into transparent texels) is done, because
+/// premultiplied it would change nothing: a transparent texel is (0, 0, 0, 0) whatever
+/// colour the PNG stored, and bilinear filtering of premultiplied texels is exact.
+/// Bleeding matters only for straight-alpha filtering or mipmaps built from straight
+/// colour, and the renderer does neither (see the `edge-over-*` golden tests).
 fn premultiply(rgba: &mut [u8]) {
     for px in rgba.chunks_exact_mut(4) {
         let a = u16::from(px[3]);

@@ -1,20 +1,29 @@
 use gelenk_model::{BlendMode, Document};
 use gelenk_pose::{shown, Instance};
 
-/// One corner of a textured triangle. `color` is a premultiplied RGBA tint.
+/// One corner of a textured triangle.
+///
+/// `color` is the slot's light tint, premultiplied (`[r·a, g·a, b·a, a]`); `dark` is its
+/// dark tint as straight RGB, black when the slot has none (black dark = no dark tint,
+/// see `gpu/shader.wgsl` for the two-colour formula).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Vertex {
     pub position: [f32; 2],
     pub uv: [f32; 2],
     pub color: [f32; 4],
+    pub dark: [f32; 3],
 }
 
-/// A run of indices drawn with one image and blend mode: one draw call.
+/// A run of indices drawn with one image, blend mode and blur: one draw call (a blurred
+/// batch also takes an offscreen pass, see [`crate::gpu::Renderer`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Batch {
     pub image: usize,
     pub blend: BlendMode,
+    /// Gaussian blur radius in document units (0: sharp); the renderer converts it to
+    /// pixels with the camera's zoom and blurs with sigma = radius / 2.
+    pub blur: f32,
     pub first_index: u32,
     pub index_count: u32,
 }
@@ -48,27 +57,33 @@ impl DrawList {
             let Some(shown) = shown(doc, instance, slot_index, &mut positions) else {
                 continue;
             };
-            // Premultiply the slot's tint, as the textures are.
+            // Premultiply the light tint, as the textures are; the dark tint stays
+            // straight (the shader scales it by the light's alpha).
             let [r, g, b, a] = state.color;
             let color = [r * a, g * a, b * a, a];
+            let dark = if slot.dark.is_some() { state.dark } else { [0.0; 3] };
             let base = self.vertices.len() as u32;
             for (&position, &uv) in positions.iter().zip(shown.uvs) {
-                self.vertices.push(Vertex { position, uv, color });
+                self.vertices.push(Vertex { position, uv, color, dark });
             }
             let first_index = self.indices.len();
             self.indices.extend(shown.triangles.iter().map(|&i| base + i));
-            self.extend_batch(shown.image, slot.blend, first_index);
+            // The animated radius; negative (overshooting curves) or NaN radii draw sharp.
+            let blur = if state.blur > 0.0 { state.blur } else { 0.0 };
+            self.extend_batch(shown.image, slot.blend, blur, first_index);
         }
         self.positions = positions;
     }
 
-    /// Counts the indices from `first_index` on into the last batch when image and blend
-    /// mode match, else into a new one.
-    fn extend_batch(&mut self, image: usize, blend: BlendMode, first_index: usize) {
+    /// Counts the indices from `first_index` on into the last batch when image, blend
+    /// mode and blur match and neither is blurred, else into a new one. Blurred slots
+    /// stay one batch each: blurring two slots together is not the same as blurring
+    /// each and drawing one over the other.
+    fn extend_batch(&mut self, image: usize, blend: BlendMode, blur: f32, first_index: usize) {
         let count = (self.indices.len() - first_index) as u32;
         match self.batches.last_mut() {
-            Some(b) if b.image == image && b.blend == blend => b.index_count += count,
-            _ => self.batches.push(Batch { image, blend, first_index: first_index as u32, index_count: count }),
+            Some(b) if b.image == image && b.blend == blend && b.blur == 0.0 && blur == 0.0 => b.index_count += count,
+            _ => self.batches.push(Batch { image, blend, blur, first_index: first_index as u32, index_count: count }),
         }
     }
 }

@@ -99,3 +99,63 @@ fn slot_timelines_animate_colour_attachment_and_draw_order() {
     let blends: Vec<_> = built(&doc, &instance).batches.iter().map(|b| b.blend).collect();
     assert_eq!(blends, [BlendMode::Additive, BlendMode::Normal]);
 }
+
+/// Three slots on one image: a dark-tinted one (animated), then two blurred ones.
+fn tinted_and_blurred() -> Document {
+    let json = r#"{
+      "format": "gelenk", "version": 1,
+      "bones": [{"name": "root"}],
+      "slots": [
+        {"name": "plain", "bone": "root", "attachment": "body"},
+        {"name": "shadowed", "bone": "root", "attachment": "body", "dark": "204060"},
+        {"name": "soft", "bone": "root", "attachment": "body", "blur": 4},
+        {"name": "softer", "bone": "root", "attachment": "body", "blur": 4}
+      ],
+      "skins": [{"name": "default", "attachments": {
+        "plain": {"body": {"type": "region", "image": "a"}},
+        "shadowed": {"body": {"type": "region", "image": "a"}},
+        "soft": {"body": {"type": "region", "image": "a"}},
+        "softer": {"body": {"type": "region", "image": "a"}}}}],
+      "images": [{"name": "a"}],
+      "animations": [{"name": "fade", "duration": 1, "slots": {
+        "shadowed": {"dark": [{"time": 0, "color": "204060"}, {"time": 1, "color": "ffffff"}]},
+        "soft": {"blur": [{"time": 0, "value": 4}, {"time": 1, "value": 0}]}
+      }}]
+    }"#;
+    let file: FileDocument = serde_json::from_str(json).unwrap();
+    Document::from_file(file, &[&png()]).unwrap()
+}
+
+#[test]
+fn dark_tints_are_straight_and_black_where_the_slot_has_none() {
+    let doc = tinted_and_blurred();
+    let mut instance = Instance::new(&doc);
+    let list = built(&doc, &instance);
+    assert_eq!(list.vertices[0].dark, [0.0; 3], "no dark tint: black, which the shader treats as none");
+    let [r, g, b] = list.vertices[4].dark;
+    assert!(
+        (r - 0x20 as f32 / 255.0).abs() < 1e-6
+            && (g - 0x40 as f32 / 255.0).abs() < 1e-6
+            && (b - 0x60 as f32 / 255.0).abs() < 1e-6
+    );
+    // The animated value is drawn.
+    assert!(instance.set_animation(&doc, Some("fade"), false));
+    instance.set_time(1.0);
+    instance.update(&doc);
+    assert_eq!(built(&doc, &instance).vertices[4].dark, [1.0; 3]);
+}
+
+#[test]
+fn blurred_slots_get_batches_of_their_own() {
+    let doc = tinted_and_blurred();
+    let mut instance = Instance::new(&doc);
+    let blurs: Vec<_> = built(&doc, &instance).batches.iter().map(|b| (b.blur, b.index_count)).collect();
+    // The two sharp slots share a batch; the blurred ones, though alike, do not.
+    assert_eq!(blurs, [(0.0, 12), (4.0, 6), (4.0, 6)]);
+    // An animated radius of 0 is sharp again and joins the sharp batch.
+    assert!(instance.set_animation(&doc, Some("fade"), false));
+    instance.set_time(1.0);
+    instance.update(&doc);
+    let blurs: Vec<_> = built(&doc, &instance).batches.iter().map(|b| (b.blur, b.index_count)).collect();
+    assert_eq!(blurs, [(0.0, 18), (4.0, 6)]);
+}

@@ -1,6 +1,7 @@
-//! [`SkinningBench`]: linear blend skinning timed in wasm (`scripts/bench.mjs`) on the
-//! workload that `gelenk-bench --write-skinning` generates, so native and wasm figures
-//! come from identical data and one generator.
+//! Workloads timed in wasm by `scripts/bench.mjs`, each built by the same code as its native
+//! figure so both come from identical data: [`SkinningBench`] (linear blend skinning on what
+//! `gelenk-bench --write-skinning` generates), [`IkBench`] (`gelenk_ik::workload`) and
+//! [`ClothBench`] (`gelenk_cloth::workload`).
 
 use gelenk_model::SkinWeights;
 use gelenk_pose::{skin_vertices, Affine};
@@ -42,5 +43,68 @@ impl SkinningBench {
     /// The last run's vertices as x, y pairs, for checking the result.
     pub fn vertices(&self) -> Vec<f32> {
         self.out.iter().flatten().copied().collect()
+    }
+}
+
+/// The IK solver workload of `gelenk_ik::workload`, solved in wasm as often as asked.
+#[wasm_bindgen]
+pub struct IkBench(gelenk_ik::workload::Workload);
+
+#[wasm_bindgen]
+impl IkBench {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> IkBench {
+        IkBench(gelenk_ik::workload::Workload::new())
+    }
+
+    /// Solves per pass.
+    #[wasm_bindgen(getter)]
+    pub fn targets(&self) -> usize {
+        gelenk_ik::workload::TARGETS
+    }
+
+    #[wasm_bindgen(js_name = twoBone)]
+    pub fn two_bone(&self, passes: u32) {
+        for _ in 0..passes {
+            self.0.two_bone_pass();
+        }
+    }
+
+    pub fn ccd(&mut self, limits: bool, passes: u32) {
+        for _ in 0..passes {
+            self.0.ccd_pass(limits);
+        }
+    }
+}
+
+impl Default for IkBench {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The swaying sheet of `gelenk_cloth::workload`, stepped in wasm as often as asked.
+#[wasm_bindgen]
+pub struct ClothBench(gelenk_cloth::workload::SwayingSheet);
+
+#[wasm_bindgen]
+impl ClothBench {
+    /// A sheet of `n × n` particles.
+    #[wasm_bindgen(constructor)]
+    pub fn new(n: usize) -> Result<ClothBench, JsError> {
+        gelenk_cloth::workload::SwayingSheet::new(n).map(ClothBench).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    pub fn particles(&self) -> usize {
+        self.0.def().len()
+    }
+
+    pub fn links(&self) -> usize {
+        self.0.def().links().len()
+    }
+
+    /// Runs `steps` fixed sub-steps.
+    pub fn run(&mut self, steps: u32) -> Result<(), JsError> {
+        self.0.run(steps).map_err(|e| JsError::new(&e.to_string()))
     }
 }

@@ -14,7 +14,7 @@ use gelenk_pose::{content_bounds, find_source, pick_bone, pick_slot, pose_bounds
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
-pub use bench::SkinningBench;
+pub use bench::{ClothBench, IkBench, SkinningBench};
 #[cfg(target_arch = "wasm32")]
 pub use canvas::CanvasRenderer;
 

@@ -1,5 +1,6 @@
-//! The wgpu backend. [`Renderer`] owns the pipeline and the document's textures on one
-//! device and records draw lists into any colour target; [`SurfaceRenderer`] presents
+//! The wgpu backend. [`Renderer`] owns the pipelines and the document's textures on one
+//! device and records draw lists into any colour target (4× MSAA, blend modes, two-colour
+//! tint, per-slot blur); [`SurfaceRenderer`] presents
 //! to a window or canvas surface; [`Offscreen`] renders headless into pixels (native).
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -9,7 +10,7 @@ mod surface;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{render_png, Offscreen};
-pub use renderer::Renderer;
+pub use renderer::{msaa_samples, Renderer};
 pub use surface::SurfaceRenderer;
 
 /// Opens the device. Everything we draw fits WebGL2's limits, so ask for no more: the

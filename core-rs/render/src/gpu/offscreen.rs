@@ -10,17 +10,28 @@ const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub struct Offscreen {
     renderer: Renderer,
     target: wgpu::Texture,
+    readback: wgpu::Buffer,
     backend: wgpu::Backend,
     adapter_name: String,
 }
 
 impl Offscreen {
     pub fn new(width: u32, height: u32) -> Result<Self, RenderError> {
-        pollster::block_on(Self::open(width.max(1), height.max(1)))
+        pollster::block_on(Self::open(width.max(1), height.max(1), None))
     }
 
-    async fn open(width: u32, height: u32) -> Result<Self, RenderError> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+    /// Like [`Offscreen::new`] on one of `backends` only: `wgpu::Backends::GL` checks
+    /// natively what the WebGL2 build can do.
+    pub fn with_backends(width: u32, height: u32, backends: wgpu::Backends) -> Result<Self, RenderError> {
+        pollster::block_on(Self::open(width.max(1), height.max(1), Some(backends)))
+    }
+
+    async fn open(width: u32, height: u32, backends: Option<wgpu::Backends>) -> Result<Self, RenderError> {
+        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
+        if let Some(backends) = backends {
+            desc.backends = backends;
+        }
+        let instance = wgpu::Instance::new(desc);
         let adapter = instance.request_adapter(&wgpu::RequestAdapterOptions::default()).await.map_err(|e| {
             RenderError::NoAdapter(format!(
                 "{e}; on Linux without a GPU install software Vulkan: apt-get install mesa-vulkan-drivers libvulkan1"
@@ -37,10 +48,18 @@ impl Offscreen {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row(width)) * u64::from(height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
         let info = adapter.get_info();
+        let samples = super::msaa_samples(&adapter, FORMAT);
         Ok(Self {
-            renderer: Renderer::new(device, queue, FORMAT),
+            renderer: Renderer::new(device, queue, FORMAT, samples),
             target,
+            readback,
             backend: info.backend,
             adapter_name: info.name,
         })
@@ -50,6 +69,10 @@ impl Offscreen {
         &mut self.renderer
     }
 
+    pub fn size(&self) -> (u32, u32) {
+        (self.target.width(), self.target.height())
+    }
+
     /// "llvmpipe (Vulkan)" and the like.
     pub fn adapter_description(&self) -> String {
         format!("{} ({})", self.adapter_name, super::backend_name(self.backend))
@@ -57,17 +80,11 @@ impl Offscreen {
 
     /// Renders and reads the frame back: premultiplied RGBA8, rows top to bottom.
     pub fn render(&mut self, list: &DrawList, camera: &Camera, clear: [f64; 4]) -> Result<Vec<u8>, RenderError> {
-        let (width, height) = (self.target.width(), self.target.height());
+        let (width, height) = self.size();
         let device = self.renderer.device().clone();
         let view = self.target.create_view(&wgpu::TextureViewDescriptor::default());
         let row = width * 4;
-        let padded_row = row.next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: u64::from(padded_row) * u64::from(height),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
+        let padded_row = padded_row(width);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         self.renderer.encode(&mut encoder, &view, list, camera, clear)?;
         encoder.copy_texture_to_buffer(
@@ -78,7 +95,7 @@ impl Offscreen {
                 aspect: wgpu::TextureAspect::All,
             },
             wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
+                buffer: &self.readback,
                 layout: wgpu::TexelCopyBufferLayout {
                     offset: 0,
                     bytes_per_row: Some(padded_row),
@@ -89,7 +106,7 @@ impl Offscreen {
         );
         self.renderer.queue().submit([encoder.finish()]);
         let (sender, receiver) = std::sync::mpsc::channel();
-        readback.map_async(wgpu::MapMode::Read, .., move |result| {
+        self.readback.map_async(wgpu::MapMode::Read, .., move |result| {
             let _ = sender.send(result);
         });
         device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
@@ -97,13 +114,22 @@ impl Offscreen {
             .recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
             .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mapped = readback.get_mapped_range(..).map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mut pixels = Vec::with_capacity((row * height) as usize);
-        for line in mapped.chunks_exact(padded_row as usize) {
-            pixels.extend_from_slice(&line[..row as usize]);
-        }
+        // Mapped from here on: unmap whatever happens, the buffer serves the next frame.
+        let copied = self.readback.get_mapped_range(..).map(|mapped| {
+            let mut pixels = Vec::with_capacity((row * height) as usize);
+            for line in mapped.chunks_exact(padded_row as usize) {
+                pixels.extend_from_slice(&line[..row as usize]);
+            }
+            pixels
+        });
+        self.readback.unmap();
+        let pixels = copied.map_err(|e| RenderError::Readback(e.to_string()))?;
         Ok(pixels)
     }
+}
+
+fn padded_row(width: u32) -> u32 {
+    (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
 }
 
 /// Renders a posed instance headless as a PNG, framed on the document's setup pose

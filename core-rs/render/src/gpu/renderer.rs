@@ -1,55 +1,131 @@
-use crate::{BlendMode, Camera, DrawList, RenderError, Vertex};
+use crate::{Batch, BlendMode, Camera, DrawList, RenderError, Vertex};
 use gelenk_model::ImageAsset;
 use wgpu::util::DeviceExt;
 
-/// The pipeline and textures for drawing draw lists on one device.
+/// Format of the intermediate layers of blurred slots: renderable and blendable on every
+/// backend, WebGL2 included.
+const LAYER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// Gaussian taps per side and pass. Up to sigma = MAX_TAPS / 3 pixels every texel is
+/// read; wider blurs read every n-th texel, which costs the same and stays smooth.
+const MAX_TAPS: u32 = 96;
+/// Blurs narrower than this (pixels of sigma) would move less than 1e-5 of a pixel's
+/// weight to its neighbours: they are drawn sharp, without the extra passes.
+const MIN_SIGMA: f32 = 0.2;
+
+const BLEND_MODES: [BlendMode; 4] = [BlendMode::Normal, BlendMode::Additive, BlendMode::Multiply, BlendMode::Screen];
+
+/// The sample count a renderer should use for colour targets of `format` on `adapter`:
+/// 4 (MSAA, smooth mesh edges) where the format can be multisampled and resolved, as on
+/// WebGPU and WebGL2 for Rgba8Unorm and Bgra8Unorm, else 1.
+pub fn msaa_samples(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32 {
+    let flags = adapter.get_texture_format_features(format).flags;
+    if flags.sample_count_supported(4) && flags.contains(wgpu::TextureFormatFeatureFlags::MULTISAMPLE_RESOLVE) {
+        4
+    } else {
+        1
+    }
+}
+
+/// The pipelines and textures for drawing draw lists on one device.
+///
+/// A frame is one render pass over the target (multisampled, resolved into the target,
+/// when `sample_count` is 4), switching pipelines per batch by blend mode. A blurred
+/// batch is first drawn alone into a layer texture the size of the target, blurred there
+/// by a horizontal and a vertical Gaussian pass, and then composited into the frame in
+/// its place in the draw order, with its blend mode. Every texture here is reallocated
+/// only when the target's size changes.
 pub struct Renderer {
     device: wgpu::Device,
     queue: wgpu::Queue,
-    /// One pipeline per blend mode, indexed by [`blend_index`].
+    format: wgpu::TextureFormat,
+    sample_count: u32,
+    /// One pipeline per blend mode, indexed by [`blend_index`], for the frame's target.
     pipelines: [wgpu::RenderPipeline; 4],
+    /// Blurred layers into the frame, one per blend mode.
+    composites: [wgpu::RenderPipeline; 4],
+    /// A blurred slot's triangles into its layer.
+    layer_pipeline: wgpu::RenderPipeline,
+    blur_pipeline: wgpu::RenderPipeline,
     texture_layout: wgpu::BindGroupLayout,
+    blur_layout: wgpu::BindGroupLayout,
+    composite_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     view_buffer: wgpu::Buffer,
     view_group: wgpu::BindGroup,
     images: Vec<wgpu::BindGroup>,
     vertices: GrowingBuffer,
     indices: GrowingBuffer,
+    /// The multisampled colour target, when `sample_count` > 1.
+    msaa: Option<wgpu::TextureView>,
+    blur: BlurTargets,
+    /// Scratch, per batch of the frame: how it is drawn.
+    plan: Vec<Plan>,
+}
+
+/// How one batch of a frame is drawn.
+#[derive(Debug, Clone, Copy)]
+enum Plan {
+    Direct,
+    /// Composited from blur layer `layer` within `rect`.
+    Blurred {
+        layer: usize,
+        rect: Rect,
+    },
+    /// Blurred, but nothing of it reaches the target.
+    Hidden,
+}
+
+/// A pixel rectangle of the target (y-down), for scissors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rect {
+    x: u32,
+    y: u32,
+    width: u32,
+    height: u32,
 }
 
 impl Renderer {
-    /// Builds the pipeline for colour targets of `format`.
-    pub fn new(device: wgpu::Device, queue: wgpu::Queue, format: wgpu::TextureFormat) -> Self {
+    /// Builds the pipelines for colour targets of `format`, drawn with `sample_count`
+    /// samples per pixel (1, or 4 where [`msaa_samples`] says the adapter can; other
+    /// values are taken as 1).
+    pub fn new(device: wgpu::Device, queue: wgpu::Queue, format: wgpu::TextureFormat, sample_count: u32) -> Self {
+        let sample_count = if sample_count == 4 { 4 } else { 1 };
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("gelenk shader"),
             source: wgpu::ShaderSource::Wgsl(include_str!("shader.wgsl").into()),
         });
+        let post = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("gelenk blur"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("post.wgsl").into()),
+        });
+        let uniform = |binding, visibility| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let texture = |binding, filterable| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        };
         let view_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("view"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
+            entries: &[uniform(0, wgpu::ShaderStages::VERTEX)],
         });
         let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("image"),
             entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
+                texture(0, true),
                 wgpu::BindGroupLayoutEntry {
                     binding: 1,
                     visibility: wgpu::ShaderStages::FRAGMENT,
@@ -58,36 +134,59 @@ impl Renderer {
                 },
             ],
         });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("gelenk"),
-            bind_group_layouts: &[Some(&view_layout), Some(&texture_layout)],
-            immediate_size: 0,
+        let blur_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("blur"),
+            entries: &[uniform(0, wgpu::ShaderStages::FRAGMENT), texture(1, false)],
         });
+        let composite_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("composite"),
+            entries: &[texture(1, false)],
+        });
+        let layout = |label, groups: &[Option<&wgpu::BindGroupLayout>]| {
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(label),
+                bind_group_layouts: groups,
+                immediate_size: 0,
+            })
+        };
+        let draw_layout = layout("gelenk draw", &[Some(&view_layout), Some(&texture_layout)]);
+        let blur_pipeline_layout = layout("gelenk blur", &[Some(&blur_layout)]);
+        let composite_pipeline_layout = layout("gelenk composite", &[Some(&composite_layout)]);
         let vertex_layout = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<Vertex>() as wgpu::BufferAddress,
             step_mode: wgpu::VertexStepMode::Vertex,
-            attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4],
+            attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32x4, 3 => Float32x3],
         };
-        let pipeline = |blend: BlendMode| {
+        struct Spec<'a> {
+            layout: &'a wgpu::PipelineLayout,
+            module: &'a wgpu::ShaderModule,
+            vertex: &'a str,
+            fragment: &'a str,
+            buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+            format: wgpu::TextureFormat,
+            samples: u32,
+            blend: Option<wgpu::BlendState>,
+        }
+        let pipeline = |s: Spec| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("gelenk"),
-                layout: Some(&layout),
+                label: Some(s.fragment),
+                layout: Some(s.layout),
                 vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some("vs_main"),
+                    module: s.module,
+                    entry_point: Some(s.vertex),
                     compilation_options: Default::default(),
-                    buffers: &[Some(vertex_layout.clone())],
+                    buffers: s.buffers,
                 },
                 primitive: wgpu::PrimitiveState::default(),
                 depth_stencil: None,
-                multisample: wgpu::MultisampleState::default(),
+                multisample: wgpu::MultisampleState { count: s.samples, ..Default::default() },
                 fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some("fs_main"),
+                    module: s.module,
+                    entry_point: Some(s.fragment),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
-                        format,
-                        blend: Some(blend_state(blend)),
+                        format: s.format,
+                        blend: s.blend,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -95,7 +194,41 @@ impl Renderer {
                 cache: None,
             })
         };
-        let pipelines = [BlendMode::Normal, BlendMode::Additive, BlendMode::Multiply, BlendMode::Screen].map(pipeline);
+        let buffers = [Some(vertex_layout)];
+        let draw = |format, samples, blend| Spec {
+            layout: &draw_layout,
+            module: &shader,
+            vertex: "vs_main",
+            fragment: "fs_main",
+            buffers: &buffers,
+            format,
+            samples,
+            blend: Some(blend_state(blend)),
+        };
+        let full_screen = |layout, fragment, format, samples, blend| Spec {
+            layout,
+            module: &post,
+            vertex: "vs_fullscreen",
+            fragment,
+            buffers: &[],
+            format,
+            samples,
+            blend,
+        };
+        let pipelines = BLEND_MODES.map(|blend| pipeline(draw(format, sample_count, blend)));
+        let composites = BLEND_MODES.map(|blend| {
+            pipeline(full_screen(
+                &composite_pipeline_layout,
+                "fs_composite",
+                format,
+                sample_count,
+                Some(blend_state(blend)),
+            ))
+        });
+        // A slot's own triangles go over a transparent layer; its blend mode applies
+        // when the layer meets the frame.
+        let layer_pipeline = pipeline(draw(LAYER_FORMAT, 1, BlendMode::Normal));
+        let blur_pipeline = pipeline(full_screen(&blur_pipeline_layout, "fs_blur", LAYER_FORMAT, 1, None));
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("image"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -117,12 +250,22 @@ impl Renderer {
             indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
             device,
             queue,
+            format,
+            sample_count,
             pipelines,
+            composites,
+            layer_pipeline,
+            blur_pipeline,
             texture_layout,
+            blur_layout,
+            composite_layout,
             sampler,
             view_buffer,
             view_group,
             images: Vec::new(),
+            msaa: None,
+            blur: BlurTargets::default(),
+            plan: Vec::new(),
         }
     }
 
@@ -132,6 +275,11 @@ impl Renderer {
 
     pub fn queue(&self) -> &wgpu::Queue {
         &self.queue
+    }
+
+    /// Samples per pixel of the frame (4: MSAA).
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
     }
 
     /// Uploads a document's images (premultiplied RGBA8), replacing earlier ones.
@@ -167,7 +315,9 @@ impl Renderer {
             .collect();
     }
 
-    /// Records one pass that clears `target` to `clear` (premultiplied) and draws `list`.
+    /// Records the passes that clear `target` to `clear` (premultiplied) and draw `list`.
+    /// `target` must have the format the renderer was built for and one sample; the
+    /// camera's size should be the target's.
     pub fn encode(
         &mut self,
         encoder: &mut wgpu::CommandEncoder,
@@ -179,18 +329,28 @@ impl Renderer {
         if let Some(b) = list.batches.iter().find(|b| b.image >= self.images.len()) {
             return Err(RenderError::MissingImage(b.image));
         }
+        let extent = target.texture().size();
+        let (width, height) = (extent.width, extent.height);
         self.queue.write_buffer(&self.view_buffer, 0, bytemuck::cast_slice(&camera.clip_transform()));
         self.vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
         self.indices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
+        self.prepare_msaa(width, height);
+        self.encode_blur_layers(encoder, list, camera, width, height);
+
+        let (view, resolve_target, store) = match &self.msaa {
+            // The resolved target is what is kept; the samples need not be written back.
+            Some(msaa) => (msaa, Some(target), wgpu::StoreOp::Discard),
+            None => (target, None, wgpu::StoreOp::Store),
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("gelenk frame"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: target,
+                view,
                 depth_slice: None,
-                resolve_target: None,
+                resolve_target,
                 ops: wgpu::Operations {
                     load: wgpu::LoadOp::Clear(wgpu::Color { r: clear[0], g: clear[1], b: clear[2], a: clear[3] }),
-                    store: wgpu::StoreOp::Store,
+                    store,
                 },
             })],
             depth_stencil_attachment: None,
@@ -198,22 +358,266 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        if list.batches.is_empty() {
-            return Ok(());
-        }
         let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) else {
             return Ok(());
         };
-        pass.set_bind_group(0, &self.view_group, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
         pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-        for batch in &list.batches {
-            pass.set_pipeline(&self.pipelines[blend_index(batch.blend)]);
-            pass.set_bind_group(1, &self.images[batch.image], &[]);
-            let start = batch.first_index;
-            pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
+        for (batch, plan) in list.batches.iter().zip(&self.plan) {
+            match *plan {
+                Plan::Direct => {
+                    pass.set_pipeline(&self.pipelines[blend_index(batch.blend)]);
+                    pass.set_bind_group(0, &self.view_group, &[]);
+                    pass.set_bind_group(1, &self.images[batch.image], &[]);
+                    let start = batch.first_index;
+                    pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
+                }
+                Plan::Blurred { layer, rect } => {
+                    let Some(layer) = self.blur.layers.get(layer) else { continue };
+                    pass.set_pipeline(&self.composites[blend_index(batch.blend)]);
+                    pass.set_bind_group(0, &layer.composite_group, &[]);
+                    pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
+                    pass.draw(0..3, 0..1);
+                    pass.set_scissor_rect(0, 0, width, height);
+                }
+                Plan::Hidden => {}
+            }
         }
         Ok(())
+    }
+
+    /// (Re)allocates the multisampled target when the target's size changed.
+    fn prepare_msaa(&mut self, width: u32, height: u32) {
+        if self.sample_count == 1 {
+            return;
+        }
+        let current = self.msaa.as_ref().map(|v| v.texture().size());
+        if current.is_some_and(|s| (s.width, s.height) == (width, height)) {
+            return;
+        }
+        let texture = self.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("gelenk msaa"),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: self.sample_count,
+            dimension: wgpu::TextureDimension::D2,
+            format: self.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        });
+        self.msaa = Some(texture.create_view(&wgpu::TextureViewDescriptor::default()));
+    }
+
+    /// Plans every batch and records the layer, horizontal and vertical passes of the
+    /// blurred ones, before the frame's pass (which then runs unbroken).
+    fn encode_blur_layers(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        list: &DrawList,
+        camera: &Camera,
+        width: u32,
+        height: u32,
+    ) {
+        self.plan.clear();
+        self.blur.fit(width, height);
+        let mut used = 0;
+        for batch in &list.batches {
+            let sigma = batch.blur * camera.pixels_per_unit.abs() / 2.0;
+            // NaN and infinite radii (no valid document has them) draw sharp too.
+            if !sigma.is_finite() || sigma < MIN_SIGMA {
+                self.plan.push(Plan::Direct);
+                continue;
+            }
+            let step = (3.0 * sigma / MAX_TAPS as f32).ceil().max(1.0);
+            let taps = (3.0 * sigma / step).ceil().min(MAX_TAPS as f32);
+            let reach = taps * step;
+            let Some(content) = pixel_bounds(list, batch, camera, width, height) else {
+                self.plan.push(Plan::Hidden);
+                continue;
+            };
+            // One pixel more for rasterisation and filtering at the triangles' edges.
+            let (x0, y0, x1, y1) = (content[0] - 1.0, content[1] - 1.0, content[2] + 1.0, content[3] + 1.0);
+            let (Some(across), Some(whole)) = (
+                clamp_rect(x0 - reach, y0, x1 + reach, y1, width, height),
+                clamp_rect(x0 - reach, y0 - reach, x1 + reach, y1 + reach, width, height),
+            ) else {
+                self.plan.push(Plan::Hidden);
+                continue;
+            };
+            let tmp = self.blur.tmp(&self.device);
+            let layer = self.blur.layer(used, &self.device, &self.blur_layout, &self.composite_layout);
+            let params = |direction: [f32; 2]| [direction[0], direction[1], sigma, step, taps, 0.0, 0.0, 0.0];
+            self.queue.write_buffer(&layer.params_h, 0, bytemuck::cast_slice(&params([1.0, 0.0])));
+            self.queue.write_buffer(&layer.params_v, 0, bytemuck::cast_slice(&params([0.0, 1.0])));
+            {
+                let mut pass = begin_layer_pass(encoder, &layer.view, "blur layer");
+                if let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) {
+                    pass.set_pipeline(&self.layer_pipeline);
+                    pass.set_bind_group(0, &self.view_group, &[]);
+                    pass.set_bind_group(1, &self.images[batch.image], &[]);
+                    pass.set_vertex_buffer(0, vertices.slice(..));
+                    pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+                    let start = batch.first_index;
+                    pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
+                }
+            }
+            for (target, group, rect) in [(&tmp, &layer.h_group, across), (&layer.view, &layer.v_group, whole)] {
+                let mut pass = begin_layer_pass(encoder, target, "blur");
+                pass.set_pipeline(&self.blur_pipeline);
+                pass.set_bind_group(0, group, &[]);
+                pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
+                pass.draw(0..3, 0..1);
+            }
+            self.plan.push(Plan::Blurred { layer: used, rect: whole });
+            used += 1;
+        }
+    }
+}
+
+/// A pass that clears a layer to transparent and keeps what is drawn into it.
+fn begin_layer_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    label: &'static str,
+) -> wgpu::RenderPass<'e> {
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT), store: wgpu::StoreOp::Store },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// The batch's triangles' box in pixels of a `width × height` target (y-down):
+/// `[x0, y0, x1, y1]`. Goes through the clip transform, as the GPU does, so it holds
+/// even for a camera sized differently from the target.
+fn pixel_bounds(list: &DrawList, batch: &Batch, camera: &Camera, width: u32, height: u32) -> Option<[f32; 4]> {
+    let start = batch.first_index as usize;
+    let indices = list.indices.get(start..start + batch.index_count as usize)?;
+    let [sx, sy, ox, oy] = camera.clip_transform();
+    let (w, h) = (width as f32, height as f32);
+    let mut b = [f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY];
+    for &i in indices {
+        let Some(v) = list.vertices.get(i as usize) else { continue };
+        let [px, py] = v.position;
+        let (x, y) = ((px * sx + ox + 1.0) / 2.0 * w, (1.0 - (py * sy + oy)) / 2.0 * h);
+        b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+    }
+    (b[0] <= b[2] && b[1] <= b[3]).then_some(b)
+}
+
+/// The whole pixels that `[x0, x1] × [y0, y1]` touches within the target; `None` when
+/// it misses the target.
+fn clamp_rect(x0: f32, y0: f32, x1: f32, y1: f32, width: u32, height: u32) -> Option<Rect> {
+    let clamp = |v: f32, max: u32| v.clamp(0.0, max as f32) as u32;
+    let (left, top) = (clamp(x0.floor(), width), clamp(y0.floor(), height));
+    let (right, bottom) = (clamp(x1.ceil(), width), clamp(y1.ceil(), height));
+    (right > left && bottom > top).then_some(Rect { x: left, y: top, width: right - left, height: bottom - top })
+}
+
+/// The layers of blurred slots, all the size of the target: `tmp` holds the horizontal
+/// pass of whichever layer is being blurred.
+#[derive(Default)]
+struct BlurTargets {
+    size: (u32, u32),
+    tmp: Option<wgpu::TextureView>,
+    layers: Vec<BlurLayer>,
+}
+
+struct BlurLayer {
+    view: wgpu::TextureView,
+    params_h: wgpu::Buffer,
+    params_v: wgpu::Buffer,
+    /// Reads this layer, for the horizontal pass into `tmp`.
+    h_group: wgpu::BindGroup,
+    /// Reads `tmp`, for the vertical pass back into this layer.
+    v_group: wgpu::BindGroup,
+    composite_group: wgpu::BindGroup,
+}
+
+impl BlurTargets {
+    /// Drops every layer when the target's size changed; they are rebuilt on demand.
+    fn fit(&mut self, width: u32, height: u32) {
+        if self.size != (width, height) {
+            self.size = (width, height);
+            self.tmp = None;
+            self.layers.clear();
+        }
+    }
+
+    fn texture(&self, device: &wgpu::Device, label: &str) -> wgpu::TextureView {
+        device
+            .create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d { width: self.size.0, height: self.size.1, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: LAYER_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            })
+            .create_view(&wgpu::TextureViewDescriptor::default())
+    }
+
+    fn tmp(&mut self, device: &wgpu::Device) -> wgpu::TextureView {
+        match &self.tmp {
+            Some(view) => view.clone(),
+            None => {
+                let view = self.texture(device, "blur tmp");
+                self.tmp = Some(view.clone());
+                view
+            }
+        }
+    }
+
+    /// Layer `index`, created (with `tmp`) when it does not exist yet.
+    fn layer(
+        &mut self,
+        index: usize,
+        device: &wgpu::Device,
+        blur_layout: &wgpu::BindGroupLayout,
+        composite_layout: &wgpu::BindGroupLayout,
+    ) -> &BlurLayer {
+        let tmp = self.tmp(device);
+        while self.layers.len() <= index {
+            let view = self.texture(device, "blur layer");
+            let params = || {
+                device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("blur params"),
+                    size: 32,
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                })
+            };
+            let (params_h, params_v) = (params(), params());
+            let blur_group = |params: &wgpu::Buffer, source: &wgpu::TextureView| {
+                device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("blur"),
+                    layout: blur_layout,
+                    entries: &[
+                        wgpu::BindGroupEntry { binding: 0, resource: params.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(source) },
+                    ],
+                })
+            };
+            let h_group = blur_group(&params_h, &view);
+            let v_group = blur_group(&params_v, &tmp);
+            let composite_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("composite"),
+                layout: composite_layout,
+                entries: &[wgpu::BindGroupEntry { binding: 1, resource: wgpu::BindingResource::TextureView(&view) }],
+            });
+            self.layers.push(BlurLayer { view, params_h, params_v, h_group, v_group, composite_group });
+        }
+        &self.layers[index]
     }
 }
 
@@ -226,7 +630,13 @@ fn blend_index(blend: BlendMode) -> usize {
     }
 }
 
-/// Blending of premultiplied colour for each mode (what Spine-class tools do).
+/// Blending of premultiplied colour for each mode, as Spine's runtimes blend
+/// premultiplied textures. Alpha always accumulates as "over" (one, one − src α), so
+/// every mode leaves the coverage a normal draw would.
+/// - normal: src + dst·(1 − src α)
+/// - additive: src + dst (colour only adds light)
+/// - multiply: src·dst + dst·(1 − src α), i.e. dst × (the source over white)
+/// - screen: src + dst·(1 − src) per channel, i.e. 1 − (1 − src)(1 − dst) when opaque
 fn blend_state(blend: BlendMode) -> wgpu::BlendState {
     use wgpu::{BlendComponent, BlendFactor as F, BlendOperation::Add};
     let component = |src_factor, dst_factor| BlendComponent { src_factor, dst_factor, operation: Add };

@@ -1,10 +1,13 @@
 use super::Renderer;
 use crate::{Camera, DrawList, RenderError};
 
-/// Draws into a presentable surface: a browser canvas (WebGPU or WebGL2) or a window.
+/// Draws into a presentable surface: a browser canvas (WebGPU or WebGL2) or a window,
+/// with 4× MSAA where the adapter can multisample the surface's format.
 pub struct SurfaceRenderer {
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
+    /// The format frames are drawn in: the surface's, or its non-sRGB twin.
+    view_format: wgpu::TextureFormat,
     renderer: Renderer,
     backend: wgpu::Backend,
 }
@@ -26,17 +29,22 @@ impl SurfaceRenderer {
             .get_default_config(&adapter, width.max(1), height.max(1))
             .ok_or_else(|| RenderError::Surface("the adapter cannot present to it".into()))?;
         let caps = surface.get_capabilities(&adapter);
-        // Blend in the images' own (gamma) space as 2D tools do: prefer a non-sRGB target.
+        // Blend in the images' own (gamma) space as 2D tools do: prefer a non-sRGB target,
+        // else draw through a non-sRGB view of the sRGB one (the same bytes, no encoding).
         if let Some(format) = caps.formats.iter().find(|f| !f.is_srgb()) {
             config.format = *format;
+        }
+        let view_format = config.format.remove_srgb_suffix();
+        if view_format != config.format {
+            config.view_formats = vec![view_format];
         }
         // Premultiplied output composites correctly over the page behind the canvas.
         if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::PreMultiplied) {
             config.alpha_mode = wgpu::CompositeAlphaMode::PreMultiplied;
         }
         surface.configure(&device, &config);
-        let renderer = Renderer::new(device, queue, config.format);
-        Ok(Self { surface, config, renderer, backend: adapter.get_info().backend })
+        let renderer = Renderer::new(device, queue, view_format, super::msaa_samples(&adapter, view_format));
+        Ok(Self { surface, config, view_format, renderer, backend: adapter.get_info().backend })
     }
 
     pub fn backend(&self) -> wgpu::Backend {
@@ -51,7 +59,8 @@ impl SurfaceRenderer {
         (self.config.width, self.config.height)
     }
 
-    /// Reconfigures the surface only when the size really changed.
+    /// Reconfigures the surface only when the size really changed (the renderer's
+    /// multisampled and blur textures follow on the next frame, also only then).
     pub fn resize(&mut self, width: u32, height: u32) {
         let (width, height) = (width.max(1), height.max(1));
         if (width, height) != (self.config.width, self.config.height) {
@@ -75,7 +84,9 @@ impl SurfaceRenderer {
                 return Err(RenderError::Surface("the surface failed validation".into()))
             }
         };
-        let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
+        let view = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor { format: Some(self.view_format), ..Default::default() });
         let mut encoder = self.renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
         self.renderer.encode(&mut encoder, &view, list, camera, clear)?;
         self.renderer.queue().submit([encoder.finish()]);
