@@ -332,6 +332,30 @@ for (const [crate, example] of [
 
 ikBench.free();
 
+// Draw lists (core-rs/export/examples/draw_list_timing.rs): the demo character, one
+// instance, and 100 from the runtime export (one atlas page) in one list.
+step(`timing draw lists (cargo run --profile ${profile} -p gelenk-export --example draw_list_timing)`);
+{
+  const result = spawnSync(
+    "cargo",
+    ["run", "-q", "--profile", profile, "-p", "gelenk-export", "--example", "draw_list_timing"],
+    { cwd: coreRs, encoding: "utf8", stdio: ["ignore", "pipe", "inherit"] },
+  );
+  if (result.status !== 0) throw new Error(`draw_list_timing exited with ${result.status}`);
+  const r = JSON.parse(result.stdout.trim());
+  rows.push(["draw list build, demo, 1 instance, native", `${r.buildUsOne.toFixed(2)} µs`, "median"]);
+  rows.push([
+    "draw list build, demo, 100 instances in one list, native",
+    `${r.buildUsPerInstance100.toFixed(2)} µs per instance`,
+    "median; runtime export (one atlas page)",
+  ]);
+  rows.push([
+    "draw calls per frame, 100 demo instances",
+    `${r.drawCalls100}`,
+    `one atlas page; ${r.drawCalls100Editable} with one image per slot`,
+  ]);
+}
+
 const widths = [0, 1, 2].map((c) =>
   Math.max(...rows.map((r) => r[c].length), ["benchmark", "value", "note"][c].length),
 );

@@ -107,7 +107,12 @@ impl Page {
     pub fn encode_png(&self) -> Result<Vec<u8>, AtlasError> {
         let mut out = Vec::new();
         image::ImageEncoder::write_image(
-            image::codecs::png::PngEncoder::new(&mut out),
+            // Pages are written once and downloaded often: compress hard.
+            image::codecs::png::PngEncoder::new_with_quality(
+                &mut out,
+                image::codecs::png::CompressionType::Best,
+                image::codecs::png::FilterType::Adaptive,
+            ),
             &self.pixels,
             self.width,
             self.height,

@@ -19,7 +19,10 @@ usage:
                 [--frames N [--fps F] --sheet -o SHEET.png]   (the frames in one grid, and
                 SHEET.json beside it with each frame's rectangle and the fps)
   gelenk simulate FILE.gelenk SCENARIO.json   (mixer steps in, sampled world matrices out as JSON)
-  gelenk pack PROJECT.json -o OUT.gelenk   (images are read from images/NAME.png beside the JSON)";
+  gelenk pack PROJECT.json -o OUT.gelenk   (images are read from images/NAME.png beside the JSON)
+  gelenk export PROJECT.json -o OUT.gelenk [--max-page PX] [--padding PX] [--power-of-two]
+                [--no-trim]   (the runtime file for players: images packed into atlas pages,
+                every attachment drawing from its page, editor-only data left out)";
 
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
@@ -51,6 +54,7 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
             &["--sheet"],
         )?),
         "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
+        "export" => export(&Args::parse(rest, &["-o", "--max-page", "--padding"], &["--power-of-two", "--no-trim"])?),
         "simulate" => simulate(&Args::parse(rest, &[], &[])?),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
@@ -222,9 +226,8 @@ fn simulate(args: &Args) -> Result<(), CliError> {
     Ok(())
 }
 
-fn pack(args: &Args) -> Result<(), CliError> {
-    let input = args.input()?;
-    let out = args.get("-o").ok_or_else(|| CliError::Usage("pack needs -o OUT.gelenk".into()))?;
+/// A project JSON and its images (read from `images/NAME.png` beside it).
+fn project(input: &str) -> Result<(FileDocument, Vec<Vec<u8>>), CliError> {
     let json = read(input)?;
     let file: FileDocument = serde_json::from_slice(&json)
         .map_err(|e| CliError::Load { path: input.into(), source: LoadError::Json(e.to_string()) })?;
@@ -234,6 +237,13 @@ fn pack(args: &Args) -> Result<(), CliError> {
         .iter()
         .map(|img| read(&dir.join("images").join(format!("{}.png", img.name)).to_string_lossy()))
         .collect::<Result<Vec<_>, _>>()?;
+    Ok((file, pngs))
+}
+
+fn pack(args: &Args) -> Result<(), CliError> {
+    let input = args.input()?;
+    let out = args.get("-o").ok_or_else(|| CliError::Usage("pack needs -o OUT.gelenk".into()))?;
+    let (file, pngs) = project(input)?;
     let png_refs: Vec<&[u8]> = pngs.iter().map(Vec::as_slice).collect();
     let bytes =
         Document::pack_file(&file, &png_refs).map_err(|source| CliError::Load { path: input.into(), source })?;
@@ -241,5 +251,29 @@ fn pack(args: &Args) -> Result<(), CliError> {
     Document::load(&bytes).map_err(|source| CliError::Load { path: input.into(), source })?;
     write(out, &bytes)?;
     println!("{out}: {} bytes", bytes.len());
+    Ok(())
+}
+
+fn export(args: &Args) -> Result<(), CliError> {
+    let input = args.input()?;
+    let out = args.get("-o").ok_or_else(|| CliError::Usage("export needs -o OUT.gelenk".into()))?;
+    let defaults = gelenk_atlas::AtlasOptions::default();
+    let options = gelenk_atlas::AtlasOptions {
+        max_page_size: args.number("--max-page", defaults.max_page_size)?,
+        padding: args.number("--padding", defaults.padding)?,
+        power_of_two: args.flag("--power-of-two"),
+        trim: !args.flag("--no-trim"),
+        ..defaults
+    };
+    let (file, pngs) = project(input)?;
+    let png_refs: Vec<&[u8]> = pngs.iter().map(Vec::as_slice).collect();
+    let export = gelenk_export::runtime_export(&file, &png_refs, &options)
+        .map_err(|e| CliError::Input(format!("{input}: {e}")))?;
+    write(out, &export.bytes)?;
+    let pages: Vec<String> = export.page_sizes.iter().map(|[w, h]| format!("{w}×{h}")).collect();
+    println!("{out}: {} bytes, {} page(s) {}", export.bytes.len(), pages.len(), pages.join(", "));
+    if !export.unused_images.is_empty() {
+        println!("left out unused images: {}", export.unused_images.join(", "));
+    }
     Ok(())
 }

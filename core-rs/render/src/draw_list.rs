@@ -45,9 +45,21 @@ impl DrawList {
 
     /// Fills the list with the instance's visible attachments, in its draw order.
     pub fn build(&mut self, doc: &Document, instance: &Instance) {
+        self.clear();
+        self.add(doc, instance);
+    }
+
+    /// Empties the list, keeping its buffers.
+    pub fn clear(&mut self) {
         self.vertices.clear();
         self.indices.clear();
         self.batches.clear();
+    }
+
+    /// Appends an instance's visible attachments, in its draw order, over what the list
+    /// holds: many characters drawn from one atlas page share their batches, so a crowd
+    /// costs one draw call per blend-mode change, not one per character.
+    pub fn add(&mut self, doc: &Document, instance: &Instance) {
         let pose = instance.local();
         let mut positions = std::mem::take(&mut self.positions);
         for &slot_index in &pose.draw_order {
