@@ -60,6 +60,21 @@ fn the_committed_demo_file_is_packed_from_its_source() {
 }
 
 #[test]
+fn the_committed_runtime_export_is_made_from_the_demo_source() {
+    let out = scratch("exported.gelenk");
+    let source = repo().join("public/demo/hero/hero.json");
+    let run = gelenk(&["export", source.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(String::from_utf8_lossy(&run.stdout).contains("1 page(s)"), "{}", String::from_utf8_lossy(&run.stdout));
+    assert!(
+        std::fs::read(out).unwrap() == std::fs::read(repo().join("public/demo/hero.runtime.gelenk")).unwrap(),
+        "public/demo/hero.runtime.gelenk is stale: run `npm run gelenk -- export public/demo/hero/hero.json -o public/demo/hero.runtime.gelenk`"
+    );
+    let bad = gelenk(&["export", source.to_str().unwrap(), "-o", "x.gelenk", "--max-page", "64"]);
+    assert_fails_with(&bad, "but pages are at most 64×64");
+}
+
+#[test]
 fn validate_accepts_the_demo() {
     let out = gelenk(&["validate", demo().to_str().unwrap()]);
     assert!(out.status.success());
