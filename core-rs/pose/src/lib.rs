@@ -172,6 +172,12 @@ impl Instance {
         }
     }
 
+    /// The world point IK constraint `constraint` aims at instead of its target bone, when
+    /// one is set (for the editor's overlay).
+    pub fn ik_target(&self, constraint: usize) -> Option<[f32; 2]> {
+        self.ik_targets.get(constraint).copied().flatten()
+    }
+
     fn update_bone(&mut self, doc: &Document, i: usize) {
         let (Some(bone), Some(local)) = (doc.bones.get(i), self.local.bones.get(i)) else {
             return;

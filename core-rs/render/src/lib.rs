@@ -1,16 +1,20 @@
 //! Rendering: a posed instance becomes a [`DrawList`] (triangles batched by image and
 //! blend mode), which a [`RenderBackend`] draws. The core never issues draw calls
 //! itself; the wgpu backend ([`gpu`]) serves the browser (WebGPU or WebGL2) and native
-//! headless rendering, and [`NullBackend`] serves tests that need no GPU.
+//! headless rendering, and [`NullBackend`] serves tests that need no GPU. The editor's
+//! overlays (bones, wireframes, weights, IK targets, cloth) are an [`OverlayList`] of
+//! untextured triangles the same backend draws over the character.
 
 mod camera;
 mod draw_list;
 pub mod gpu;
+mod overlay;
 mod png;
 
 pub use camera::{Bounds, Camera};
 pub use draw_list::{Batch, DrawList, Vertex};
 pub use gelenk_model::BlendMode;
+pub use overlay::{OverlayList, OverlayOptions, OverlayVertex};
 pub use png::encode_png;
 
 use gelenk_model::Document;

@@ -11,7 +11,7 @@ use gelenk_model::file::FileDocument;
 use gelenk_model::{BlendMode, Document};
 use gelenk_pose::Instance;
 use gelenk_render::gpu::Offscreen;
-use gelenk_render::{encode_png, Camera, DrawList, RenderError};
+use gelenk_render::{encode_png, Camera, DrawList, OverlayList, OverlayOptions, RenderError};
 use std::path::{Path, PathBuf};
 
 fn manifest() -> &'static Path {
@@ -430,9 +430,79 @@ fn demo_walk_at_half_a_second() {
     demo_walk(0.5, "demo-walk-0.5");
 }
 
+const OVERLAY_SIZE: (u32, u32) = (320, 400);
+
+/// Straight RGB of a premultiplied pixel over an opaque background.
+fn pixel_at(pixels: &[u8], (width, _): (u32, u32), [x, y]: [f32; 2]) -> [u8; 3] {
+    let i = ((y as u32 * width + x as u32) * 4) as usize;
+    [pixels[i], pixels[i + 1], pixels[i + 2]]
+}
+
+/// The demo at walk 0.25 with every overlay on (a selected and a hovered bone, the left
+/// forearm's weights) and with none; checks what must hold in either and compares both
+/// with the goldens `overlays-on` and `overlays-off` (`variant`: another backend).
+fn overlays_on_and_off_with(offscreen: &mut Offscreen, variant: &str) {
+    let bytes = std::fs::read(manifest().join("../../public/demo/hero.gelenk")).expect("the demo file");
+    let doc = Document::load(&bytes).expect("the demo loads");
+    let mut instance = Instance::new(&doc);
+    assert!(instance.set_animation(&doc, Some("walk"), true));
+    instance.set_time(0.25);
+    instance.update(&doc);
+    let bone = |name: &str| doc.bone_index(name).unwrap_or_else(|| panic!("the demo has a bone '{name}'"));
+    let options = OverlayOptions {
+        bones: true,
+        meshes: true,
+        weights: Some(bone("forearm_left")),
+        ik: true,
+        cloth: true,
+        selected: vec![bone("upper_arm_left"), bone("forearm_left")],
+        hover: Some(bone("thigh_right")),
+    };
+    let (width, height) = OVERLAY_SIZE;
+    offscreen.renderer_mut().set_images(&doc.images);
+    let camera = Camera::fit(&gelenk_render::setup_bounds(&doc), width, height, width.min(height) as f32 * 0.08);
+    let mut list = DrawList::new();
+    list.build(&doc, &instance);
+    let background = [0.17, 0.18, 0.22, 1.0];
+    let mut overlay = OverlayList::new();
+    overlay.build(&doc, &instance, &options, camera.pixels_per_unit);
+    let on = offscreen.render_with_overlay(&list, Some(&overlay), &camera, background).expect("rendering");
+    overlay.build(&doc, &instance, &OverlayOptions::default(), camera.pixels_per_unit);
+    assert!(overlay.is_empty(), "no layer on: nothing to draw");
+    let off = offscreen.render_with_overlay(&list, Some(&overlay), &camera, background).expect("rendering");
+    assert!(off == offscreen.render(&list, &camera, background).expect("rendering"), "an empty overlay draws nothing");
+    assert!(on != off, "the overlay shows");
+    check_golden("overlays-on", variant, OVERLAY_SIZE, &on);
+    check_golden("overlays-off", variant, OVERLAY_SIZE, &off);
+
+    // Halfway along a bone lies its kite's axis: selected bones are cyan, hovered yellow.
+    let middle = |name: &str| {
+        let (b, w) = (bone(name), instance.world(bone(name)).expect("posed"));
+        let (x, y) = w.apply(doc.bones[b].length * 0.5, 0.0);
+        camera.to_pixels([x, y])
+    };
+    let [r, g, b] = pixel_at(&on, OVERLAY_SIZE, middle("upper_arm_left"));
+    assert!(b > 200 && g > 170 && r < 120, "a selected bone is cyan, got {:?}", [r, g, b]);
+    let [r, g, b] = pixel_at(&on, OVERLAY_SIZE, middle("thigh_right"));
+    assert!(r > 200 && g > 170 && b < 120, "the hovered bone is yellow, got {:?}", [r, g, b]);
+    let [r, g, b] = pixel_at(&on, OVERLAY_SIZE, middle("thigh_left"));
+    assert!(r > 180 && g > 180 && b > 180, "other bones are light, got {:?}", [r, g, b]);
+    // The right leg's IK target: an orange ring 8 px around the ankle target.
+    let target = instance.bone_world_position(bone("ankle_target_right")).expect("posed");
+    let [x, y] = camera.to_pixels(target);
+    let [r, g, b] = pixel_at(&on, OVERLAY_SIZE, [x + 8.0, y]);
+    assert!(r > 200 && (90..200).contains(&g) && b < 90, "the IK ring is orange, got {:?}", [r, g, b]);
+}
+
+#[test]
+fn overlays_on_and_off() {
+    let mut offscreen = Offscreen::new(OVERLAY_SIZE.0, OVERLAY_SIZE.1).expect(NEEDS_GPU);
+    overlays_on_and_off_with(&mut offscreen, "");
+}
+
 /// The WebGL2 build runs wgpu's GL backend: natively (EGL, llvmpipe) it must draw the
-/// blend modes, blur and skinning cases as Vulkan does. Skipped, saying so, where no GL
-/// adapter exists.
+/// blend modes, blur, skinning and overlay cases as Vulkan does. Skipped, saying so,
+/// where no GL adapter exists.
 #[test]
 fn the_gl_backend_draws_as_vulkan_does() {
     if updating() {
@@ -458,6 +528,8 @@ fn the_gl_backend_draws_as_vulkan_does() {
     let clear = f64::from(BLUR_CLEAR);
     let pixels = render_with(&mut offscreen, &doc, &Instance::new(&doc), [0.0, 0.0], 1.0, [clear, clear, clear, 1.0]);
     check_golden("blur", "-gl", BLUR_SIZE, &pixels);
+    let mut offscreen = Offscreen::with_backends(OVERLAY_SIZE.0, OVERLAY_SIZE.1, wgpu::Backends::GL).expect("GL again");
+    overlays_on_and_off_with(&mut offscreen, "-gl");
 }
 
 /// 4× MSAA: the edges of a rotated opaque square cover pixels partly, in steps of a
@@ -479,4 +551,123 @@ fn multisampling_smooths_triangle_edges() {
         .map(|r| (r as f32 / 63.75).round() as u8)
         .collect();
     assert_eq!(partial, [1, 2, 3].into(), "edge coverage in quarters");
+}
+
+// ---------------------------------------------------------------------------------------
+// The same cases in the browser (e2e/goldens.spec.ts renders them on WebGPU and WebGL2).
+
+/// A case as the browser renders it: the document (a packed `.gelenk`, its path from the
+/// repository's root), the pose and exactly the camera the native test uses.
+struct BrowserCase {
+    case: &'static str,
+    /// `Some((animation, time))` for the demo's cases (they read `public/demo/hero.gelenk`);
+    /// `None`: the case's `input.json` with its generated images, packed into `input.gelenk`.
+    demo: Option<(&'static str, f32)>,
+    size: (u32, u32),
+    /// Centre and zoom; `None`: fitted to the setup pose as `render_png` does.
+    view: Option<([f32; 2], f32)>,
+    clear: [f64; 4],
+}
+
+const DEMO_CLEAR: [f64; 4] = [0.93, 0.94, 0.96, 1.0];
+
+fn browser_cases() -> Vec<BrowserCase> {
+    let grey = |v: f32| [f64::from(v), f64::from(v), f64::from(v), 1.0];
+    let case = |case, size, view, clear| BrowserCase { case, demo: None, size, view: Some(view), clear };
+    let demo =
+        |case, time| BrowserCase { case, demo: Some(("walk", time)), size: (256, 320), view: None, clear: DEMO_CLEAR };
+    vec![
+        case("blend-modes", BLEND_SIZE, ([0.0, 0.0], 1.0), BLACK),
+        case("blur-zero", BLEND_SIZE, ([0.0, 0.0], 1.0), BLACK),
+        case("tint", TINT_SIZE, ([0.0, 0.0], 1.0), grey(TINT_CLEAR)),
+        case("edge-over-black", EDGE_SIZE, ([0.0, 0.0], 1.0), grey(0.0)),
+        case("edge-over-white", EDGE_SIZE, ([0.0, 0.0], 1.0), grey(1.0)),
+        case("blur", BLUR_SIZE, ([0.0, 0.0], 1.0), grey(BLUR_CLEAR)),
+        case("skinned-mesh", (256, 256), ([58.0, 22.0], 2.0), DEMO_CLEAR),
+        demo("demo-walk-0", 0.0),
+        demo("demo-walk-0.25", 0.25),
+        demo("demo-walk-0.5", 0.5),
+    ]
+}
+
+/// The case's document as a `.gelenk` file: `input.json` packed with its generated images.
+fn packed_case(case: &str) -> Vec<u8> {
+    let json = std::fs::read_to_string(case_dir(case).join("input.json")).expect("the case's input.json");
+    let file: FileDocument = serde_json::from_str(&json).expect("input.json is a Gelenk document");
+    let pngs: Vec<Vec<u8>> = file
+        .images
+        .iter()
+        .map(|i| png(&straight_image(&i.name).unwrap_or_else(|| panic!("no generator for image {}", i.name))))
+        .collect();
+    let refs: Vec<&[u8]> = pngs.iter().map(Vec::as_slice).collect();
+    Document::pack_file(&file, &refs).expect("packing input.json")
+}
+
+/// `input.gelenk` (JSON cases) and `browser.json` (what to render, and how) in every case
+/// the browser renders: written with GELENK_UPDATE_GOLDEN=1, else they must be current.
+/// The camera is checked too: rendered natively from the packed file it gives the
+/// case's `expected.png`.
+#[test]
+fn browser_cases_are_current() {
+    let mut stale = Vec::new();
+    for c in browser_cases() {
+        let dir = case_dir(c.case);
+        let (document, packed) = match c.demo {
+            Some(_) => ("public/demo/hero.gelenk".to_string(), None),
+            None => (format!("core-rs/render/tests/golden/{}/input.gelenk", c.case), Some(packed_case(c.case))),
+        };
+        let bytes = match &packed {
+            Some(packed) => packed.clone(),
+            None => std::fs::read(manifest().join("../..").join(&document)).expect("the demo file"),
+        };
+        let doc = Document::load(&bytes).expect("the packed document loads");
+        let mut instance = Instance::new(&doc);
+        if let Some((animation, time)) = c.demo {
+            assert!(instance.set_animation(&doc, Some(animation), true));
+            instance.set_time(time);
+            instance.update(&doc);
+        }
+        let (width, height) = c.size;
+        let (center, pixels_per_unit) = c.view.unwrap_or_else(|| {
+            let fit = Camera::fit(&gelenk_render::setup_bounds(&doc), width, height, width.min(height) as f32 * 0.08);
+            (fit.center, fit.pixels_per_unit)
+        });
+        // Written as the repository's JSON formatter (Biome) keeps it: one key a line,
+        // arrays on one line.
+        let json = |v: serde_json::Value| serde_json::to_string(&v).expect("JSON");
+        let list = |values: &[serde_json::Value]| {
+            format!("[{}]", values.iter().map(|v| json(v.clone())).collect::<Vec<_>>().join(", "))
+        };
+        let fields = [
+            ("document", json(document.clone().into())),
+            ("animation", json(c.demo.map(|d| d.0).into())),
+            ("time", json(c.demo.map_or(0.0, |d| d.1).into())),
+            ("width", json(width.into())),
+            ("height", json(height.into())),
+            ("center", list(&center.map(serde_json::Value::from))),
+            ("pixelsPerUnit", json(pixels_per_unit.into())),
+            ("clear", list(&c.clear.map(serde_json::Value::from))),
+        ];
+        let body: Vec<String> = fields.iter().map(|(key, value)| format!("  \"{key}\": {value}")).collect();
+        let spec = format!("{{\n{}\n}}\n", body.join(",\n"));
+        let mut files = vec![("browser.json", spec.into_bytes())];
+        files.extend(packed.map(|b| ("input.gelenk", b)));
+        for (name, content) in files {
+            let path = dir.join(name);
+            if updating() {
+                std::fs::write(&path, &content).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            } else if std::fs::read(&path).ok().as_deref() != Some(content.as_slice()) {
+                stale.push(format!("{}/{name}", c.case));
+            }
+        }
+        if !updating() {
+            let mut offscreen = Offscreen::new(width, height).expect(NEEDS_GPU);
+            let pixels = render_with(&mut offscreen, &doc, &instance, center, pixels_per_unit, c.clear);
+            check_golden(c.case, "-browser", c.size, &pixels);
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "stale or missing browser inputs {stale:?}: run GELENK_UPDATE_GOLDEN=1 cargo test -p gelenk-render --test golden"
+    );
 }

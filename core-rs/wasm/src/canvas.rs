@@ -1,32 +1,30 @@
 //! Rendering into an HTML canvas through wgpu: WebGPU in the default build, WebGL2 in
-//! the `webgl` build (loaded by the TypeScript side only when WebGPU is missing).
+//! the `webgl` build (loaded by the TypeScript side only when WebGPU is missing). Every
+//! renderer of a page draws on the device of one [`Gpu`] (see `gpu.rs`).
 
+use crate::gpu::{js_error, CanvasTarget, Gpu};
 use crate::{Character, Project};
-use gelenk_render::gpu::{backend_name, SurfaceRenderer};
-use gelenk_render::{Camera, DrawList};
+use gelenk_render::gpu::backend_name;
+use gelenk_render::{Camera, DrawList, OverlayList, OverlayOptions};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 #[wasm_bindgen]
 pub struct CanvasRenderer {
-    target: SurfaceRenderer,
+    target: CanvasTarget,
     list: DrawList,
+    /// The editor's overlays: what to show (session state set from TypeScript) and the
+    /// triangles, rebuilt in `render` at the frame's zoom.
+    overlay_options: OverlayOptions,
+    overlay: OverlayList,
 }
 
 #[wasm_bindgen]
 impl CanvasRenderer {
-    /// Opens the GPU for `canvas`, sized to its current `width × height` in pixels.
+    /// Opens a GPU of its own for `canvas`, sized to its current `width × height` in
+    /// pixels. Pages with several canvases share one instead: `Gpu.createRenderer`.
     pub async fn create(canvas: HtmlCanvasElement) -> Result<CanvasRenderer, JsError> {
-        let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
-        desc.backends = if cfg!(feature = "webgl") { wgpu::Backends::GL } else { wgpu::Backends::BROWSER_WEBGPU };
-        let instance = wgpu::Instance::new(desc);
-        let (width, height) = (canvas.width(), canvas.height());
-        let surface = instance
-            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
-            .map_err(|e| JsError::new(&format!("could not use the canvas: {e}")))?;
-        let target =
-            SurfaceRenderer::new(&instance, surface, width, height).await.map_err(|e| JsError::new(&e.to_string()))?;
-        Ok(Self { target, list: DrawList::new() })
+        Gpu::create().await?.create_renderer(canvas)
     }
 
     /// "WebGPU" or "WebGL2/GL".
@@ -35,10 +33,11 @@ impl CanvasRenderer {
         backend_name(self.target.backend()).into()
     }
 
-    /// Uploads the project's images; call once per project before rendering it.
+    /// Uses the project's images (uploaded once per GPU and shared by every renderer of
+    /// the same project); call once per project before rendering it.
     #[wasm_bindgen(js_name = setProject)]
     pub fn set_project(&mut self, project: &Project) {
-        self.target.renderer_mut().set_images(&project.document().images);
+        self.target.set_project(project);
     }
 
     /// Resizes the drawing buffer (device pixels); a no-op when the size is unchanged.
@@ -65,9 +64,49 @@ impl CanvasRenderer {
         self.list.build(doc, instance);
         let (width, height) = self.target.size();
         let camera = Camera { center: [center_x, center_y], pixels_per_unit, width, height };
+        let overlay = (!self.overlay_options.is_empty()).then(|| {
+            self.overlay.build(doc, instance, &self.overlay_options, pixels_per_unit);
+            &self.overlay
+        });
         self.target
-            .render(&self.list, &camera, [clear_r, clear_g, clear_b, clear_a])
-            .map_err(|e| JsError::new(&e.to_string()))?;
+            .render_with_overlay(&self.list, overlay, &camera, [clear_r, clear_g, clear_b, clear_a])
+            .map_err(js_error)?;
         Ok(self.list.batches.len())
+    }
+}
+
+/// The editor's overlays, drawn over the character in `render` (sizes in canvas pixels).
+/// Bones are indices into the project's `boneNames()`; unknown ones are ignored.
+#[wasm_bindgen]
+impl CanvasRenderer {
+    /// Which overlays show: bones, mesh wireframes, IK targets, cloth particles and pins.
+    #[wasm_bindgen(js_name = setOverlays)]
+    pub fn set_overlays(&mut self, bones: bool, meshes: bool, ik: bool, cloth: bool) {
+        let o = &mut self.overlay_options;
+        (o.bones, o.meshes, o.ik, o.cloth) = (bones, meshes, ik, cloth);
+    }
+
+    /// The selected bones, drawn highlighted.
+    #[wasm_bindgen(js_name = setSelection)]
+    pub fn set_selection(&mut self, bones: &[u32]) {
+        self.overlay_options.selected = bones.iter().map(|&b| b as usize).collect();
+    }
+
+    /// The bone under the pointer, or undefined.
+    #[wasm_bindgen(js_name = setHover)]
+    pub fn set_hover(&mut self, bone: Option<u32>) {
+        self.overlay_options.hover = bone.map(|b| b as usize);
+    }
+
+    /// Shows this bone's weights as a heat map on the meshes it moves; undefined: none.
+    #[wasm_bindgen(js_name = setWeightBone)]
+    pub fn set_weight_bone(&mut self, bone: Option<u32>) {
+        self.overlay_options.weights = bone.map(|b| b as usize);
+    }
+}
+
+impl CanvasRenderer {
+    pub(crate) fn with_target(target: CanvasTarget) -> Self {
+        Self { target, list: DrawList::new(), overlay_options: OverlayOptions::default(), overlay: OverlayList::new() }
     }
 }

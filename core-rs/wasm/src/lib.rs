@@ -1,11 +1,14 @@
 //! The wasm facade: the only crate that uses wasm-bindgen. It exposes a [`Project`]
 //! (a loaded, immutable document), [`Character`] instances that play it, and (in the
-//! browser) a [`CanvasRenderer`]. Per-frame data stays in wasm memory and is read by
-//! pointer; only rarely-changing values (names, events, errors) cross as JS values.
+//! browser) a [`Gpu`] per page with a [`CanvasRenderer`] per canvas. Per-frame data
+//! stays in wasm memory and is read by pointer; only rarely-changing values (names,
+//! events, errors) cross as JS values.
 
 mod bench;
 #[cfg(target_arch = "wasm32")]
 mod canvas;
+#[cfg(target_arch = "wasm32")]
+mod gpu;
 mod mesh;
 
 use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source, MAX_LAYERS};
@@ -17,6 +20,8 @@ use wasm_bindgen::prelude::*;
 pub use bench::{ClothBench, IkBench, SkinningBench};
 #[cfg(target_arch = "wasm32")]
 pub use canvas::CanvasRenderer;
+#[cfg(target_arch = "wasm32")]
+pub use gpu::Gpu;
 
 /// Which graphics flavour this build was compiled for: "webgpu" or "webgl".
 #[wasm_bindgen(js_name = gpuFlavor)]

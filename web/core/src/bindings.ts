@@ -2,7 +2,7 @@
 // so the WebGPU build's generated types describe either.
 import type * as Wasm from "../dist/wasm/webgpu/gelenk.js";
 
-export type { CanvasRenderer, Character, Project } from "../dist/wasm/webgpu/gelenk.js";
+export type { CanvasRenderer, Character, Gpu, Project } from "../dist/wasm/webgpu/gelenk.js";
 
 /** "webgpu": the default build; "webgl": the WebGL2 fallback build. */
 export type Flavor = "webgpu" | "webgl";
@@ -37,4 +37,16 @@ export function boneWorld(
   if (index < 0) return undefined;
   const m = worldTransforms(core, character).subarray(index * 6, index * 6 + 6);
   return { a: m[0], b: m[1], c: m[2], d: m[3], x: m[4], y: m[5] };
+}
+
+/** Counts of live GPU objects of one `Gpu` (see `Gpu.liveResources()`). */
+export interface LiveResources {
+  /** `CanvasRenderer`s not yet freed. */
+  renderers: number;
+  /** Canvas surfaces (WebGPU: one per renderer; WebGL2 draws all on one shared canvas: 0). */
+  surfaces: number;
+  /** Projects whose images are on the GPU (shared by every renderer of the project). */
+  imageSets: number;
+  textures: number;
+  textureBytes: number;
 }

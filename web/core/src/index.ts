@@ -1,5 +1,5 @@
 // Browser entry: picks the wasm build the browser can draw with and loads it.
-import type { Core, CoreApi, Flavor } from "./bindings.js";
+import type { Core, CoreApi, Flavor, Gpu } from "./bindings.js";
 
 export * from "./bindings.js";
 
@@ -39,4 +39,23 @@ async function importFlavor(flavor: Flavor): Promise<Core> {
   const { memory } = await module.default();
   const wasm: CoreApi = module;
   return { flavor, wasm, memory };
+}
+
+const gpus = new Map<Flavor, Promise<Gpu>>();
+
+/**
+ * The page's GPU for a core: one device (and one set of pipelines) per page and wasm
+ * build, shared by every canvas (`gpu.createRenderer(canvas)`). On WebGL2 it draws on
+ * one hidden canvas and copies each frame into the renderer's canvas, so a page never
+ * needs more than one WebGL context. A failed start is not cached: the next call tries
+ * again.
+ */
+export function sharedGpu(core: Core): Promise<Gpu> {
+  let gpu = gpus.get(core.flavor);
+  if (!gpu) {
+    gpu = core.wasm.Gpu.create();
+    gpus.set(core.flavor, gpu);
+    gpu.catch(() => gpus.delete(core.flavor));
+  }
+  return gpu;
 }

@@ -1,8 +1,12 @@
-// The editor shell: for now a viewport that plays the demo project and the mixer preview
-// panel beside it. Later issues add the editing panels, tools and timeline around it.
+// The editor shell: for now a viewport that plays the demo project, the "View" overlays
+// with bone selection, and the mixer preview panel beside it. Later issues add the editing
+// panels, tools and timeline around it.
+import type { CanvasRenderer } from "@gelenk/core";
 import { Player } from "@gelenk/player";
+import { createViewToolbar, OverlayView } from "./overlays.js";
 import { createPreviewPanel, modeLabel } from "./preview-panel.js";
 import { attachReachTool } from "./reach-tool.js";
+import { attachSelectTool } from "./select-tool.js";
 
 const DEMO_URL = "demo/hero.gelenk";
 
@@ -11,10 +15,20 @@ const projectName = document.getElementById("project-name") as HTMLElement;
 const playToggle = document.getElementById("play-toggle") as HTMLButtonElement;
 const viewport = document.getElementById("viewport") as HTMLCanvasElement;
 const previewPanel = document.getElementById("preview-panel") as HTMLElement;
+const viewToggles = document.getElementById("view-toggles") as HTMLElement;
+
+/**
+ * The player's canvas renderer, which draws the overlays. The player keeps it private (it
+ * owns the frame loop); the editor reaches in until the player offers overlays itself.
+ */
+function rendererOf(player: Player): CanvasRenderer {
+  return player["renderer"];
+}
 
 async function start(): Promise<void> {
   const player = await Player.create(viewport, { src: DEMO_URL, background: "#2b2f37", padding: 32 });
-  window.gelenk = { player };
+  const view = new OverlayView(rendererOf(player), player.project.boneNames());
+  window.gelenk = { player, view };
   projectName.textContent = player.project.name;
   const summary = `${player.backend} · ${player.project.boneNames().length} bones`;
   createPreviewPanel(previewPanel, player.character, player.project, {
@@ -22,7 +36,9 @@ async function start(): Promise<void> {
       status.textContent = `${summary} · preview: ${modeLabel(mixer.mode)}`;
     },
   });
-  attachReachTool(viewport, player);
+  createViewToolbar(viewToggles, view);
+  const reach = attachReachTool(viewport, player);
+  attachSelectTool(viewport, player, view, reach);
   let playing = true;
   const toggle = () => {
     playing = !playing;

@@ -2,8 +2,8 @@ import { Player } from "./player.js";
 
 /**
  * `<gelenk-player src="hero.gelenk" animation="walk" background="#fff">`: plays a file
- * in a canvas that fills the element. Set `src` to load; a failed load shows nothing and
- * dispatches an `error` event whose `detail` is the message.
+ * in a canvas that fills the element. Set `src` to load; a failed load (or a failed frame,
+ * which stops the loop) dispatches an `error` event whose `detail` is the message.
  */
 export class GelenkPlayerElement extends HTMLElement {
   static readonly observedAttributes = ["src"];
@@ -51,6 +51,7 @@ export class GelenkPlayerElement extends HTMLElement {
         return;
       }
       this.player = player;
+      player.on("error", (error) => this.dispatchEvent(new CustomEvent("error", { detail: error.message })));
       this.dispatchEvent(new CustomEvent("loaded"));
     } catch (error) {
       this.dispatchEvent(new CustomEvent("error", { detail: error instanceof Error ? error.message : String(error) }));

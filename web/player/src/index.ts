@@ -1,3 +1,3 @@
 export { parseBackground } from "./background.js";
 export { GelenkPlayerElement } from "./element.js";
-export { Player, type PlayerOptions, type ScreenRect } from "./player.js";
+export { Player, type PlayerEvents, type PlayerOptions, type ScreenRect } from "./player.js";

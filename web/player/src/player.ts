@@ -1,4 +1,13 @@
-import { type CanvasRenderer, type Character, type Core, type Flavor, loadCore, type Project } from "@gelenk/core";
+import {
+  type CanvasRenderer,
+  type Character,
+  type Core,
+  type Flavor,
+  type Gpu,
+  loadCore,
+  type Project,
+  sharedGpu,
+} from "@gelenk/core";
 import { parseBackground } from "./background.js";
 
 export interface PlayerOptions {
@@ -30,10 +39,23 @@ export interface ScreenRect {
   height: number;
 }
 
-/** Plays one .gelenk file in a canvas: loads, fits the character, runs the frame loop. */
+/** What a player reports: `error` when a frame fails (the loop stops; nothing is thrown). */
+export interface PlayerEvents {
+  error: Error;
+}
+
+/**
+ * Plays one .gelenk file in a canvas: loads, fits the character, runs the frame loop.
+ * Every player of a page draws on one GPU device (`sharedGpu`), and players of the same
+ * file (the same `src` URL, or the same `data` array) share its loaded project and its
+ * textures on the GPU.
+ */
 export class Player {
   /** Frames drawn so far. */
   frames = 0;
+  private readonly listeners: { [K in keyof PlayerEvents]: Set<(event: PlayerEvents[K]) => void> } = {
+    error: new Set(),
+  };
   private playing: boolean;
   private lastTimestamp: number | undefined;
   private frameRequest = 0;
@@ -48,7 +70,10 @@ export class Player {
     readonly core: Core,
     readonly project: Project,
     readonly character: Character,
+    /** The page's GPU this player draws with (shared by every player of the page). */
+    readonly gpu: Gpu,
     private readonly renderer: CanvasRenderer,
+    private readonly releaseProject: () => void,
     private readonly options: Required<Omit<PlayerOptions, "src" | "data" | "flavor" | "animation" | "background">>,
     private readonly clear: [number, number, number, number],
   ) {
@@ -64,23 +89,26 @@ export class Player {
 
   static async create(canvas: HTMLCanvasElement, options: PlayerOptions): Promise<Player> {
     const clear = parseBackground(options.background ?? "transparent");
-    const bytes = options.data ?? (await fetchBytes(options.src));
     const core = await loadCore(options.flavor);
-    const project = core.wasm.Project.load(bytes);
+    const shared = acquireProject(core, options);
+    let project: Project | undefined;
     let character: Character | undefined;
     let renderer: CanvasRenderer | undefined;
+    let gpu: Gpu;
     try {
+      project = await shared.project;
+      gpu = await sharedGpu(core);
       character = new core.wasm.Character(project);
       const animation = options.animation ?? project.animationNames()[0];
       if (animation !== undefined) character.setAnimation(animation, options.loop ?? true);
       sizeToElement(canvas);
-      renderer = await core.wasm.CanvasRenderer.create(canvas);
+      renderer = gpu.createRenderer(canvas);
       renderer.setProject(project);
     } catch (error) {
       // Nothing is left behind in wasm memory when loading fails half-way.
       renderer?.free();
       character?.free();
-      project.free();
+      shared.release();
       throw error;
     }
     return new Player(
@@ -88,7 +116,9 @@ export class Player {
       core,
       project,
       character,
+      gpu,
       renderer,
+      shared.release,
       {
         loop: options.loop ?? true,
         autoplay: options.autoplay ?? true,
@@ -97,6 +127,12 @@ export class Player {
       },
       clear,
     );
+  }
+
+  /** Calls `handler` on each `type` event; returns the function that unsubscribes it. */
+  on<K extends keyof PlayerEvents>(type: K, handler: (event: PlayerEvents[K]) => void): () => void {
+    this.listeners[type].add(handler);
+    return () => this.listeners[type].delete(handler);
   }
 
   /** "WebGPU" or "WebGL2/GL". */
@@ -146,7 +182,11 @@ export class Player {
     ];
   }
 
-  /** Stops the loop and frees the wasm objects; the player cannot be used afterwards. */
+  /**
+   * Stops the loop and frees the wasm objects and what they hold on the GPU (the
+   * renderer's buffers and textures, the canvas's surface, and the project's textures
+   * when no other player draws the project); the player cannot be used afterwards.
+   */
   dispose(): void {
     if (this.disposed) return;
     this.disposed = true;
@@ -154,7 +194,8 @@ export class Player {
     this.resizeObserver.disconnect();
     this.renderer.free();
     this.character.free();
-    this.project.free();
+    this.releaseProject();
+    this.listeners.error.clear();
   }
 
   private resize(): void {
@@ -174,14 +215,71 @@ export class Player {
     if (this.disposed) return;
     const dt = this.lastTimestamp === undefined ? 0 : Math.min(0.25, (timestamp - this.lastTimestamp) / 1000);
     this.lastTimestamp = timestamp;
-    if (this.playing) this.character.advance(dt * this.options.speed);
-    this.character.update();
-    const [r, g, b, a] = this.clear;
-    const { centerX, centerY, pixelsPerUnit } = this.view;
-    this.renderer.render(this.character, centerX, centerY, pixelsPerUnit, r, g, b, a);
+    try {
+      if (this.playing) this.character.advance(dt * this.options.speed);
+      this.character.update();
+      const [r, g, b, a] = this.clear;
+      const { centerX, centerY, pixelsPerUnit } = this.view;
+      this.renderer.render(this.character, centerX, centerY, pixelsPerUnit, r, g, b, a);
+    } catch (error) {
+      // A frame never throws: the loop stops and the error goes to on("error").
+      this.emit("error", error instanceof Error ? error : new Error(String(error)));
+      return;
+    }
     this.frames++;
     this.frameRequest = requestAnimationFrame(this.frame);
   };
+
+  private emit<K extends keyof PlayerEvents>(type: K, event: PlayerEvents[K]): void {
+    if (this.listeners[type].size === 0) console.error("gelenk player:", event);
+    for (const handler of this.listeners[type]) handler(event);
+  }
+}
+
+/** A loaded project shared by the players of one file, freed with its last player. */
+interface SharedProject {
+  readonly project: Promise<Project>;
+  users: number;
+}
+
+/** Per wasm build: the projects in use, by URL or by the `data` array itself. */
+const projects = new Map<Flavor, Map<string | Uint8Array, SharedProject>>();
+
+/** The project of `options` (`src` or `data`), loaded once while players use it. */
+function acquireProject(core: Core, options: PlayerOptions): { project: Promise<Project>; release: () => void } {
+  let byKey = projects.get(core.flavor);
+  if (!byKey) {
+    byKey = new Map();
+    projects.set(core.flavor, byKey);
+  }
+  const key = options.data ?? new URL(options.src ?? "", document.baseURI).href;
+  let shared = byKey.get(key);
+  if (!shared) {
+    const data = options.data;
+    const load = async () => core.wasm.Project.load(data ?? (await fetchBytes(options.src)));
+    const entry: SharedProject = { project: load(), users: 0 };
+    // A failed load is forgotten at once, so that the next player tries again.
+    entry.project.catch(() => {
+      if (byKey.get(key) === entry) byKey.delete(key);
+    });
+    byKey.set(key, entry);
+    shared = entry;
+  }
+  const entry = shared;
+  entry.users++;
+  let released = false;
+  const release = () => {
+    if (released) return;
+    released = true;
+    entry.users--;
+    if (entry.users > 0) return;
+    if (byKey.get(key) === entry) byKey.delete(key);
+    entry.project.then(
+      (project) => project.free(),
+      () => {},
+    );
+  };
+  return { project: entry.project, release };
 }
 
 async function fetchBytes(src: string | undefined): Promise<Uint8Array> {

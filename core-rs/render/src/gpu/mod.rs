@@ -1,7 +1,9 @@
 //! The wgpu backend. [`Renderer`] owns the pipelines and the document's textures on one
 //! device and records draw lists into any colour target (4× MSAA, blend modes, two-colour
-//! tint, per-slot blur); [`SurfaceRenderer`] presents
-//! to a window or canvas surface; [`Offscreen`] renders headless into pixels (native).
+//! tint, per-slot blur); [`GpuContext`] holds one device for many targets (every canvas of
+//! a page: renderers share its pipelines and [`ImageSet`]s), [`PresentSurface`] is a canvas
+//! or window configured on it and [`SurfaceRenderer`] a surface with its own renderer;
+//! [`Offscreen`] renders headless into pixels (native).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
@@ -10,8 +12,8 @@ mod surface;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{render_png, Offscreen};
-pub use renderer::{msaa_samples, Renderer};
-pub use surface::SurfaceRenderer;
+pub use renderer::{msaa_samples, ImageSet, Renderer};
+pub use surface::{GpuContext, PresentSurface, SurfaceRenderer};
 
 /// Opens the device. Everything we draw fits WebGL2's limits, so ask for no more: the
 /// same device works on every backend.

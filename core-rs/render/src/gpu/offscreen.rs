@@ -1,5 +1,5 @@
 use super::Renderer;
-use crate::{encode_png, setup_bounds, Camera, DrawList, RenderError};
+use crate::{encode_png, setup_bounds, Camera, DrawList, OverlayList, RenderError};
 use gelenk_model::Document;
 use gelenk_pose::Instance;
 
@@ -80,13 +80,24 @@ impl Offscreen {
 
     /// Renders and reads the frame back: premultiplied RGBA8, rows top to bottom.
     pub fn render(&mut self, list: &DrawList, camera: &Camera, clear: [f64; 4]) -> Result<Vec<u8>, RenderError> {
+        self.render_with_overlay(list, None, camera, clear)
+    }
+
+    /// [`Offscreen::render`] with the editor's overlay drawn over the character.
+    pub fn render_with_overlay(
+        &mut self,
+        list: &DrawList,
+        overlay: Option<&OverlayList>,
+        camera: &Camera,
+        clear: [f64; 4],
+    ) -> Result<Vec<u8>, RenderError> {
         let (width, height) = self.size();
         let device = self.renderer.device().clone();
         let view = self.target.create_view(&wgpu::TextureViewDescriptor::default());
         let row = width * 4;
         let padded_row = padded_row(width);
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        self.renderer.encode(&mut encoder, &view, list, camera, clear)?;
+        self.renderer.encode_with_overlay(&mut encoder, &view, list, overlay, camera, clear)?;
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
                 texture: &self.target,

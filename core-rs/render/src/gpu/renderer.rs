@@ -1,4 +1,4 @@
-use crate::{Batch, BlendMode, Camera, DrawList, RenderError, Vertex};
+use crate::{Batch, BlendMode, Camera, DrawList, OverlayList, OverlayVertex, RenderError, Vertex};
 use gelenk_model::ImageAsset;
 use wgpu::util::DeviceExt;
 
@@ -32,7 +32,8 @@ pub fn msaa_samples(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32
 /// when `sample_count` is 4), switching pipelines per batch by blend mode. A blurred
 /// batch is first drawn alone into a layer texture the size of the target, blurred there
 /// by a horizontal and a vertical Gaussian pass, and then composited into the frame in
-/// its place in the draw order, with its blend mode. Every texture here is reallocated
+/// its place in the draw order, with its blend mode. An editor overlay, when given, ends
+/// the same pass (untextured triangles over everything). Every texture here is reallocated
 /// only when the target's size changes.
 pub struct Renderer {
     device: wgpu::Device,
@@ -46,6 +47,8 @@ pub struct Renderer {
     /// A blurred slot's triangles into its layer.
     layer_pipeline: wgpu::RenderPipeline,
     blur_pipeline: wgpu::RenderPipeline,
+    /// Editor overlays: untextured triangles over the finished frame.
+    overlay_pipeline: wgpu::RenderPipeline,
     texture_layout: wgpu::BindGroupLayout,
     blur_layout: wgpu::BindGroupLayout,
     composite_layout: wgpu::BindGroupLayout,
@@ -55,11 +58,62 @@ pub struct Renderer {
     images: Vec<wgpu::BindGroup>,
     vertices: GrowingBuffer,
     indices: GrowingBuffer,
+    overlay_vertices: GrowingBuffer,
+    overlay_indices: GrowingBuffer,
     /// The multisampled colour target, when `sample_count` > 1.
     msaa: Option<wgpu::TextureView>,
     blur: BlurTargets,
     /// Scratch, per batch of the frame: how it is drawn.
     plan: Vec<Plan>,
+}
+
+/// Frees the renderer's own textures and buffers at once: on the web wgpu would leave
+/// them to the garbage collector. What it shares (pipelines, an [`ImageSet`]) stays.
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        if let Some(msaa) = &self.msaa {
+            msaa.texture().destroy();
+        }
+        self.blur.destroy();
+        for buffer in [&self.vertices, &self.indices, &self.overlay_vertices, &self.overlay_indices] {
+            if let Some(buffer) = &buffer.buffer {
+                buffer.destroy();
+            }
+        }
+        self.view_buffer.destroy();
+    }
+}
+
+/// A document's images on one device (textures and their bind groups), uploaded once by
+/// [`Renderer::upload_images`] and drawn by any renderer that shares the pipelines
+/// ([`Renderer::use_images`]).
+#[derive(Clone)]
+pub struct ImageSet {
+    textures: Vec<wgpu::Texture>,
+    groups: Vec<wgpu::BindGroup>,
+}
+
+impl ImageSet {
+    pub fn len(&self) -> usize {
+        self.textures.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.textures.is_empty()
+    }
+
+    /// Bytes of texture memory.
+    pub fn bytes(&self) -> u64 {
+        self.textures.iter().map(|t| u64::from(t.width()) * u64::from(t.height()) * 4).sum()
+    }
+
+    /// Frees the textures now (on the web they would wait for the garbage collector).
+    /// Only when no renderer draws with them any more.
+    pub fn destroy(&self) {
+        for texture in &self.textures {
+            texture.destroy();
+        }
+    }
 }
 
 /// How one batch of a frame is drawn.
@@ -97,6 +151,10 @@ impl Renderer {
         let post = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("gelenk blur"),
             source: wgpu::ShaderSource::Wgsl(include_str!("post.wgsl").into()),
+        });
+        let overlay = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("gelenk overlay"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("overlay.wgsl").into()),
         });
         let uniform = |binding, visibility| wgpu::BindGroupLayoutEntry {
             binding,
@@ -152,6 +210,7 @@ impl Renderer {
         let draw_layout = layout("gelenk draw", &[Some(&view_layout), Some(&texture_layout)]);
         let blur_pipeline_layout = layout("gelenk blur", &[Some(&blur_layout)]);
         let composite_pipeline_layout = layout("gelenk composite", &[Some(&composite_layout)]);
+        let overlay_layout = layout("gelenk overlay", &[Some(&view_layout)]);
         let vertex_layout = wgpu::VertexBufferLayout {
             array_stride: std::mem::size_of::<Vertex>() as wgpu::BufferAddress,
             step_mode: wgpu::VertexStepMode::Vertex,
@@ -195,6 +254,11 @@ impl Renderer {
             })
         };
         let buffers = [Some(vertex_layout)];
+        let overlay_buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: std::mem::size_of::<OverlayVertex>() as wgpu::BufferAddress,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4],
+        })];
         let draw = |format, samples, blend| Spec {
             layout: &draw_layout,
             module: &shader,
@@ -229,6 +293,16 @@ impl Renderer {
         // when the layer meets the frame.
         let layer_pipeline = pipeline(draw(LAYER_FORMAT, 1, BlendMode::Normal));
         let blur_pipeline = pipeline(full_screen(&blur_pipeline_layout, "fs_blur", LAYER_FORMAT, 1, None));
+        let overlay_pipeline = pipeline(Spec {
+            layout: &overlay_layout,
+            module: &overlay,
+            vertex: "vs_overlay",
+            fragment: "fs_overlay",
+            buffers: &overlay_buffers,
+            format,
+            samples: sample_count,
+            blend: Some(blend_state(BlendMode::Normal)),
+        });
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("image"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -248,6 +322,8 @@ impl Renderer {
         Self {
             vertices: GrowingBuffer::new("vertices", wgpu::BufferUsages::VERTEX),
             indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
+            overlay_vertices: GrowingBuffer::new("overlay vertices", wgpu::BufferUsages::VERTEX),
+            overlay_indices: GrowingBuffer::new("overlay indices", wgpu::BufferUsages::INDEX),
             device,
             queue,
             format,
@@ -256,6 +332,7 @@ impl Renderer {
             composites,
             layer_pipeline,
             blur_pipeline,
+            overlay_pipeline,
             texture_layout,
             blur_layout,
             composite_layout,
@@ -267,6 +344,56 @@ impl Renderer {
             blur: BlurTargets::default(),
             plan: Vec::new(),
         }
+    }
+
+    /// A renderer for another target of this format on the same device: it shares the
+    /// pipelines, layouts and sampler (so a page's canvases build them once) and owns
+    /// its own buffers, multisampled and blur textures, and images.
+    pub fn share(&self) -> Self {
+        // Every field is either shared (pipelines, layouts) or fresh (per target): one
+        // added to `Renderer` must be placed here too, and in `Drop` when it is per target.
+        let view_layout = self.pipelines[0].get_bind_group_layout(0);
+        let view_buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("view"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let view_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("view"),
+            layout: &view_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: view_buffer.as_entire_binding() }],
+        });
+        Self {
+            vertices: GrowingBuffer::new("vertices", wgpu::BufferUsages::VERTEX),
+            indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
+            overlay_vertices: GrowingBuffer::new("overlay vertices", wgpu::BufferUsages::VERTEX),
+            overlay_indices: GrowingBuffer::new("overlay indices", wgpu::BufferUsages::INDEX),
+            device: self.device.clone(),
+            queue: self.queue.clone(),
+            format: self.format,
+            sample_count: self.sample_count,
+            pipelines: self.pipelines.clone(),
+            composites: self.composites.clone(),
+            layer_pipeline: self.layer_pipeline.clone(),
+            blur_pipeline: self.blur_pipeline.clone(),
+            overlay_pipeline: self.overlay_pipeline.clone(),
+            texture_layout: self.texture_layout.clone(),
+            blur_layout: self.blur_layout.clone(),
+            composite_layout: self.composite_layout.clone(),
+            sampler: self.sampler.clone(),
+            view_buffer,
+            view_group,
+            images: Vec::new(),
+            msaa: None,
+            blur: BlurTargets::default(),
+            plan: Vec::new(),
+        }
+    }
+
+    /// The format of the targets it draws into.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
     }
 
     pub fn device(&self) -> &wgpu::Device {
@@ -284,7 +411,20 @@ impl Renderer {
 
     /// Uploads a document's images (premultiplied RGBA8), replacing earlier ones.
     pub fn set_images(&mut self, images: &[ImageAsset]) {
-        self.images = images
+        self.images = self.upload_images(images).groups;
+    }
+
+    /// Draws with images uploaded once by this or a [`share`](Self::share)d renderer,
+    /// replacing earlier ones.
+    pub fn use_images(&mut self, images: &ImageSet) {
+        self.images = images.groups.clone();
+    }
+
+    /// Uploads a document's images (premultiplied RGBA8) for any renderer that shares
+    /// this one's pipelines.
+    pub fn upload_images(&self, images: &[ImageAsset]) -> ImageSet {
+        let mut textures = Vec::with_capacity(images.len());
+        let groups = images
             .iter()
             .map(|image| {
                 let texture = self.device.create_texture_with_data(
@@ -303,6 +443,7 @@ impl Renderer {
                     &image.premultiplied_rgba,
                 );
                 let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+                textures.push(texture);
                 self.device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some(&image.name),
                     layout: &self.texture_layout,
@@ -313,6 +454,7 @@ impl Renderer {
                 })
             })
             .collect();
+        ImageSet { textures, groups }
     }
 
     /// Records the passes that clear `target` to `clear` (premultiplied) and draw `list`.
@@ -326,6 +468,20 @@ impl Renderer {
         camera: &Camera,
         clear: [f64; 4],
     ) -> Result<(), RenderError> {
+        self.encode_with_overlay(encoder, target, list, None, camera, clear)
+    }
+
+    /// [`Renderer::encode`], then `overlay` (when given and not empty) over everything,
+    /// blurred slots included, in the same pass: one more pipeline, no more passes.
+    pub fn encode_with_overlay(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        list: &DrawList,
+        overlay: Option<&OverlayList>,
+        camera: &Camera,
+        clear: [f64; 4],
+    ) -> Result<(), RenderError> {
         if let Some(b) = list.batches.iter().find(|b| b.image >= self.images.len()) {
             return Err(RenderError::MissingImage(b.image));
         }
@@ -334,6 +490,11 @@ impl Renderer {
         self.queue.write_buffer(&self.view_buffer, 0, bytemuck::cast_slice(&camera.clip_transform()));
         self.vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
         self.indices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
+        let overlay = overlay.filter(|o| !o.is_empty());
+        if let Some(overlay) = overlay {
+            self.overlay_vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&overlay.vertices));
+            self.overlay_indices.write(&self.device, &self.queue, bytemuck::cast_slice(&overlay.indices));
+        }
         self.prepare_msaa(width, height);
         self.encode_blur_layers(encoder, list, camera, width, height);
 
@@ -358,30 +519,38 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) else {
-            return Ok(());
-        };
-        pass.set_vertex_buffer(0, vertices.slice(..));
-        pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-        for (batch, plan) in list.batches.iter().zip(&self.plan) {
-            match *plan {
-                Plan::Direct => {
-                    pass.set_pipeline(&self.pipelines[blend_index(batch.blend)]);
-                    pass.set_bind_group(0, &self.view_group, &[]);
-                    pass.set_bind_group(1, &self.images[batch.image], &[]);
-                    let start = batch.first_index;
-                    pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
+        if let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) {
+            pass.set_vertex_buffer(0, vertices.slice(..));
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            for (batch, plan) in list.batches.iter().zip(&self.plan) {
+                match *plan {
+                    Plan::Direct => {
+                        pass.set_pipeline(&self.pipelines[blend_index(batch.blend)]);
+                        pass.set_bind_group(0, &self.view_group, &[]);
+                        pass.set_bind_group(1, &self.images[batch.image], &[]);
+                        let start = batch.first_index;
+                        pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
+                    }
+                    Plan::Blurred { layer, rect } => {
+                        let Some(layer) = self.blur.layers.get(layer) else { continue };
+                        pass.set_pipeline(&self.composites[blend_index(batch.blend)]);
+                        pass.set_bind_group(0, &layer.composite_group, &[]);
+                        pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
+                        pass.draw(0..3, 0..1);
+                        pass.set_scissor_rect(0, 0, width, height);
+                    }
+                    Plan::Hidden => {}
                 }
-                Plan::Blurred { layer, rect } => {
-                    let Some(layer) = self.blur.layers.get(layer) else { continue };
-                    pass.set_pipeline(&self.composites[blend_index(batch.blend)]);
-                    pass.set_bind_group(0, &layer.composite_group, &[]);
-                    pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
-                    pass.draw(0..3, 0..1);
-                    pass.set_scissor_rect(0, 0, width, height);
-                }
-                Plan::Hidden => {}
             }
+        }
+        if let (Some(overlay), Some(vertices), Some(indices)) =
+            (overlay, &self.overlay_vertices.buffer, &self.overlay_indices.buffer)
+        {
+            pass.set_pipeline(&self.overlay_pipeline);
+            pass.set_bind_group(0, &self.view_group, &[]);
+            pass.set_vertex_buffer(0, vertices.slice(..));
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..overlay.indices.len() as u32, 0, 0..1);
         }
         Ok(())
     }
@@ -543,6 +712,18 @@ struct BlurLayer {
 }
 
 impl BlurTargets {
+    /// Frees every texture and buffer now.
+    fn destroy(&mut self) {
+        if let Some(tmp) = &self.tmp {
+            tmp.texture().destroy();
+        }
+        for layer in &self.layers {
+            layer.view.texture().destroy();
+            layer.params_h.destroy();
+            layer.params_v.destroy();
+        }
+    }
+
     /// Drops every layer when the target's size changed; they are rebuilt on demand.
     fn fit(&mut self, width: u32, height: u32) {
         if self.size != (width, height) {

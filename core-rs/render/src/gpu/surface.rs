@@ -1,34 +1,113 @@
-use super::Renderer;
-use crate::{Camera, DrawList, RenderError};
+use super::{ImageSet, Renderer};
+use crate::{Camera, DrawList, OverlayList, RenderError};
+use gelenk_model::ImageAsset;
 
-/// Draws into a presentable surface: a browser canvas (WebGPU or WebGL2) or a window,
-/// with 4× MSAA where the adapter can multisample the surface's format.
-pub struct SurfaceRenderer {
+/// One instance, adapter, device and queue for any number of targets (every canvas of a
+/// page), with one set of pipelines per target format: renderers made by
+/// [`GpuContext::renderer`] share them ([`Renderer::share`]).
+pub struct GpuContext {
+    instance: wgpu::Instance,
+    adapter: wgpu::Adapter,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    /// The first renderer built for each target format: it holds the pipelines that
+    /// later renderers of that format share, and draws nothing itself.
+    templates: Vec<Renderer>,
+}
+
+impl GpuContext {
+    /// Opens an adapter and a device on `instance`. `compatible_surface` is needed where
+    /// the adapter comes from a surface (wgpu's GL backend on the web: the WebGL2 context
+    /// of that canvas); WebGPU and native adapters take `None`.
+    pub async fn new(
+        instance: wgpu::Instance,
+        compatible_surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Self, RenderError> {
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface, ..Default::default() })
+            .await
+            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
+        let (device, queue) = super::open_device(&adapter, "gelenk").await?;
+        Ok(Self { instance, adapter, device, queue, templates: Vec::new() })
+    }
+
+    pub fn instance(&self) -> &wgpu::Instance {
+        &self.instance
+    }
+
+    pub fn adapter(&self) -> &wgpu::Adapter {
+        &self.adapter
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    pub fn backend(&self) -> wgpu::Backend {
+        self.adapter.get_info().backend
+    }
+
+    /// A renderer for targets of `format` (4× MSAA where the adapter can), sharing the
+    /// pipelines of every other renderer of that format made here.
+    pub fn renderer(&mut self, format: wgpu::TextureFormat) -> Renderer {
+        self.template(format).share()
+    }
+
+    /// Uploads a document's images once for every renderer of `format` made here
+    /// ([`Renderer::use_images`]).
+    pub fn upload_images(&mut self, format: wgpu::TextureFormat, images: &[ImageAsset]) -> ImageSet {
+        self.template(format).upload_images(images)
+    }
+
+    fn template(&mut self, format: wgpu::TextureFormat) -> &Renderer {
+        let index = match self.templates.iter().position(|r| r.format() == format) {
+            Some(index) => index,
+            None => {
+                let samples = super::msaa_samples(&self.adapter, format);
+                self.templates.push(Renderer::new(self.device.clone(), self.queue.clone(), format, samples));
+                self.templates.len() - 1
+            }
+        };
+        &self.templates[index]
+    }
+
+    /// Configures `surface` for this device at `width × height` pixels.
+    pub fn configure(
+        &self,
+        surface: wgpu::Surface<'static>,
+        width: u32,
+        height: u32,
+    ) -> Result<PresentSurface, RenderError> {
+        PresentSurface::configure(&self.adapter, &self.device, surface, width, height)
+    }
+}
+
+/// A surface (canvas or window) configured on a device, drawn by any [`Renderer`] of
+/// its [`format`](Self::format) on that device.
+pub struct PresentSurface {
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
     /// The format frames are drawn in: the surface's, or its non-sRGB twin.
     view_format: wgpu::TextureFormat,
-    renderer: Renderer,
-    backend: wgpu::Backend,
+    device: wgpu::Device,
 }
 
-impl SurfaceRenderer {
-    /// Opens a device that can present to `surface` and configures it at `width × height`.
-    pub async fn new(
-        instance: &wgpu::Instance,
+impl PresentSurface {
+    fn configure(
+        adapter: &wgpu::Adapter,
+        device: &wgpu::Device,
         surface: wgpu::Surface<'static>,
         width: u32,
         height: u32,
     ) -> Result<Self, RenderError> {
-        let adapter = instance
-            .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
-            .await
-            .map_err(|e| RenderError::NoAdapter(e.to_string()))?;
-        let (device, queue) = super::open_device(&adapter, "gelenk").await?;
         let mut config = surface
-            .get_default_config(&adapter, width.max(1), height.max(1))
+            .get_default_config(adapter, width.max(1), height.max(1))
             .ok_or_else(|| RenderError::Surface("the adapter cannot present to it".into()))?;
-        let caps = surface.get_capabilities(&adapter);
+        let caps = surface.get_capabilities(adapter);
         // Blend in the images' own (gamma) space as 2D tools do: prefer a non-sRGB target,
         // else draw through a non-sRGB view of the sRGB one (the same bytes, no encoding).
         if let Some(format) = caps.formats.iter().find(|f| !f.is_srgb()) {
@@ -42,9 +121,95 @@ impl SurfaceRenderer {
         if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::PreMultiplied) {
             config.alpha_mode = wgpu::CompositeAlphaMode::PreMultiplied;
         }
-        surface.configure(&device, &config);
-        let renderer = Renderer::new(device, queue, view_format, super::msaa_samples(&adapter, view_format));
-        Ok(Self { surface, config, view_format, renderer, backend: adapter.get_info().backend })
+        surface.configure(device, &config);
+        Ok(Self { surface, config, view_format, device: device.clone() })
+    }
+
+    /// The format renderers drawing here must be built for.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.view_format
+    }
+
+    pub fn size(&self) -> (u32, u32) {
+        (self.config.width, self.config.height)
+    }
+
+    /// Reconfigures the surface only when the size really changed (a renderer's
+    /// multisampled and blur textures follow on its next frame, also only then).
+    pub fn resize(&mut self, width: u32, height: u32) {
+        let (width, height) = (width.max(1), height.max(1));
+        if (width, height) != (self.config.width, self.config.height) {
+            self.config.width = width;
+            self.config.height = height;
+            self.surface.configure(&self.device, &self.config);
+        }
+    }
+
+    /// Draws one frame with `renderer` (and `overlay` over it, when given) and presents
+    /// it. A frame the surface cannot give (occluded, timed out) is skipped; an outdated
+    /// surface is reconfigured for the next frame.
+    pub fn render(
+        &mut self,
+        renderer: &mut Renderer,
+        list: &DrawList,
+        overlay: Option<&OverlayList>,
+        camera: &Camera,
+        clear: [f64; 4],
+    ) -> Result<(), RenderError> {
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.device, &self.config);
+                return Ok(());
+            }
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(()),
+            wgpu::CurrentSurfaceTexture::Validation => {
+                return Err(RenderError::Surface("the surface failed validation".into()))
+            }
+        };
+        let view = frame
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor { format: Some(self.view_format), ..Default::default() });
+        let mut encoder = renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        renderer.encode_with_overlay(&mut encoder, &view, list, overlay, camera, clear)?;
+        renderer.queue().submit([encoder.finish()]);
+        renderer.queue().present(frame);
+        Ok(())
+    }
+}
+
+/// A surface with a renderer of its own: a browser canvas (WebGPU or WebGL2) or a
+/// window, with 4× MSAA where the adapter can multisample the surface's format.
+pub struct SurfaceRenderer {
+    target: PresentSurface,
+    renderer: Renderer,
+    backend: wgpu::Backend,
+}
+
+impl SurfaceRenderer {
+    /// Opens a device of its own that can present to `surface` and configures it at
+    /// `width × height`.
+    pub async fn new(
+        instance: &wgpu::Instance,
+        surface: wgpu::Surface<'static>,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, RenderError> {
+        let mut context = GpuContext::new(instance.clone(), Some(&surface)).await?;
+        Self::on(&mut context, surface, width, height)
+    }
+
+    /// Configures `surface` on a shared device, with a renderer that shares the
+    /// context's pipelines.
+    pub fn on(
+        context: &mut GpuContext,
+        surface: wgpu::Surface<'static>,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, RenderError> {
+        let target = context.configure(surface, width, height)?;
+        let renderer = context.renderer(target.format());
+        Ok(Self { target, renderer, backend: context.backend() })
     }
 
     pub fn backend(&self) -> wgpu::Backend {
@@ -56,41 +221,27 @@ impl SurfaceRenderer {
     }
 
     pub fn size(&self) -> (u32, u32) {
-        (self.config.width, self.config.height)
+        self.target.size()
     }
 
-    /// Reconfigures the surface only when the size really changed (the renderer's
-    /// multisampled and blur textures follow on the next frame, also only then).
+    /// Reconfigures the surface only when the size really changed.
     pub fn resize(&mut self, width: u32, height: u32) {
-        let (width, height) = (width.max(1), height.max(1));
-        if (width, height) != (self.config.width, self.config.height) {
-            self.config.width = width;
-            self.config.height = height;
-            self.surface.configure(self.renderer.device(), &self.config);
-        }
+        self.target.resize(width, height);
     }
 
-    /// Draws one frame and presents it. A frame the surface cannot give (occluded,
-    /// timed out) is skipped; an outdated surface is reconfigured for the next frame.
+    /// Draws one frame and presents it (see [`PresentSurface::render`]).
     pub fn render(&mut self, list: &DrawList, camera: &Camera, clear: [f64; 4]) -> Result<(), RenderError> {
-        let frame = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface.configure(self.renderer.device(), &self.config);
-                return Ok(());
-            }
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(()),
-            wgpu::CurrentSurfaceTexture::Validation => {
-                return Err(RenderError::Surface("the surface failed validation".into()))
-            }
-        };
-        let view = frame
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor { format: Some(self.view_format), ..Default::default() });
-        let mut encoder = self.renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        self.renderer.encode(&mut encoder, &view, list, camera, clear)?;
-        self.renderer.queue().submit([encoder.finish()]);
-        self.renderer.queue().present(frame);
-        Ok(())
+        self.target.render(&mut self.renderer, list, None, camera, clear)
+    }
+
+    /// [`SurfaceRenderer::render`] with the editor's overlay (when given) over the frame.
+    pub fn render_with_overlay(
+        &mut self,
+        list: &DrawList,
+        overlay: Option<&OverlayList>,
+        camera: &Camera,
+        clear: [f64; 4],
+    ) -> Result<(), RenderError> {
+        self.target.render(&mut self.renderer, list, overlay, camera, clear)
     }
 }
