@@ -349,6 +349,13 @@ step(`timing draw lists (cargo run --profile ${profile} -p gelenk-export --examp
     `${r.buildUsPerInstance100.toFixed(2)} µs per instance`,
     "median; runtime export (one atlas page)",
   ]);
+  if (r.submitUsPerInstance100 !== null) {
+    rows.push([
+      "draw list build + upload + submit, 100 instances, native",
+      `${r.submitUsPerInstance100.toFixed(2)} µs per instance`,
+      "median CPU time; software Vulkan here, GPU wait not counted",
+    ]);
+  }
   rows.push([
     "draw calls per frame, 100 demo instances",
     `${r.drawCalls100}`,
