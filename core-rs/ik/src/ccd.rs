@@ -198,7 +198,7 @@ fn forward(origin: (f64, f64), parent: [f64; 2], joints: &[Joint], links: &mut [
 }
 
 /// Forward kinematics from the stored angles, as a caller would compute it.
-fn effector_of(origin: (f64, f64), parent: f64, joints: &[Joint]) -> (f64, f64) {
+pub(crate) fn effector_of(origin: (f64, f64), parent: f64, joints: &[Joint]) -> (f64, f64) {
     let ((mut x, mut y), mut world) = (origin, parent);
     for (i, joint) in joints.iter().enumerate() {
         world = if i == 0 { joint.angle as f64 } else { world + joint.angle as f64 };
@@ -254,7 +254,7 @@ fn sweep((tx, ty): (f64, f64), links: &mut [Link], (mut ex, mut ey): (f64, f64))
 /// Clamps a relative angle to the joint's limits, wrapped into (−180, 180]: an angle outside
 /// goes to the nearer limit around the circle (a joint limited to [100, 170] asked for −170
 /// goes to 170, 20° away, not to 100).
-fn clamp_to_limits(relative: f64, joint: &Joint) -> f64 {
+pub(crate) fn clamp_to_limits(relative: f64, joint: &Joint) -> f64 {
     let r = wrap180(relative);
     let (lo, hi) = bounds(joint);
     if (lo <= r && r <= hi) || (lo <= -180.0 && hi >= 180.0) {

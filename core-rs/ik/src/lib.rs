@@ -1,6 +1,6 @@
 //! Inverse kinematics for 2D chains of bones: [`two_bone`] (analytic, law of cosines),
 //! [`aim`] (one bone), [`ccd`] (cyclic coordinate descent for longer chains with joint
-//! limits), plus [`mix_angle`] to blend a solve with the keyed pose and [`local_rotation`] to
+//! limits), [`fabrik`] (forward and backward reaching, for the same chains), plus [`mix_angle`] to blend a solve with the keyed pose and [`local_rotation`] to
 //! turn a solved world direction into a bone's local rotation.
 //!
 //! Pure functions over plain numbers: no document, no pose, nothing from the other Gelenk
@@ -15,9 +15,11 @@
 
 mod angle;
 mod ccd;
+mod fabrik;
 mod two_bone;
 pub mod workload;
 
 pub use angle::{aim, local_rotation, mix_angle};
 pub use ccd::{ccd, Ccd, CcdResult, Joint};
+pub use fabrik::fabrik;
 pub use two_bone::{two_bone, Bend, TwoBone, TwoBonePose};

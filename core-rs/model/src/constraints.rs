@@ -60,7 +60,7 @@ pub(crate) fn ik_constraints(
         let (min, max) = match ik.kind {
             IkKind::Aim => (1, 1),
             IkKind::TwoBone => (2, 2),
-            IkKind::Ccd => (2, 64),
+            IkKind::Ccd | IkKind::Fabrik => (2, 64),
         };
         if !(min..=max).contains(&ik.bones.len()) {
             let wanted = if min == max { format!("{min}") } else { format!("{min} to {max}") };

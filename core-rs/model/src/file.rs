@@ -101,13 +101,13 @@ pub struct FileIk {
     /// Two-bone: scale the bones down for a target too close.
     #[serde(default, skip_serializing_if = "is_default")]
     pub compress: bool,
-    /// CCD: sweeps at most (default 10).
+    /// CCD and FABRIK: sweeps (passes) at most (default 10).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub iterations: Option<u32>,
-    /// CCD: distance from the target that counts as reached (default 0.5 units).
+    /// CCD and FABRIK: distance from the target that counts as reached (default 0.5 units).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f32>,
-    /// CCD: per bone `[min, max]` degrees relative to its parent (default none).
+    /// CCD and FABRIK: per bone `[min, max]` degrees relative to its parent (default none).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub limits: Vec<[f32; 2]>,
 }
@@ -118,6 +118,8 @@ pub enum IkKind {
     Aim,
     TwoBone,
     Ccd,
+    /// Forward and backward reaching: the same chains, limits and options as CCD.
+    Fabrik,
 }
 
 /// The sign of the turn from the first bone to the second.

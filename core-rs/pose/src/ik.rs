@@ -4,7 +4,7 @@
 //! bones of the chain then update as usual, after the constraint.
 
 use crate::{child_world, Affine};
-use gelenk_ik::{aim, ccd, local_rotation, mix_angle, two_bone, Bend, Ccd, Joint, TwoBone};
+use gelenk_ik::{aim, ccd, fabrik, local_rotation, mix_angle, two_bone, Bend, Ccd, Joint, TwoBone};
 use gelenk_model::{Bone, IkBend, IkConstraint, IkKind, IkValue, Transform};
 
 /// The longest CCD chain (the document validation's limit).
@@ -120,7 +120,7 @@ pub fn solve(
                 }
             }
         }
-        IkKind::Ccd => {
+        IkKind::Ccd | IkKind::Fabrik => {
             // The chain as joints: each joint's angle relative to the one before (the first
             // in the world), its length to the next joint (the last: its bone's length).
             // Fixed buffers (validation caps chains at MAX_CHAIN bones): no allocation per frame.
@@ -157,7 +157,11 @@ pub fn solve(
                 iterations: constraint.iterations,
                 tolerance: constraint.tolerance,
             };
-            ccd(&problem, joints);
+            if constraint.kind == IkKind::Fabrik {
+                fabrik(&problem, joints);
+            } else {
+                ccd(&problem, joints);
+            }
             let mut above = parent;
             let mut angle = 0.0;
             for ((&b, joint), offset) in constraint.bones.iter().zip(joints.iter()).zip(&offsets) {

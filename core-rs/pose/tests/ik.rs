@@ -145,6 +145,22 @@ fn ccd_brings_a_chain_within_its_tolerance_and_aim_points_a_bone() {
 }
 
 #[test]
+fn fabrik_brings_a_chain_within_its_tolerance_and_keeps_its_limits() {
+    let doc = leg(
+        r#"{"name":"tail","type":"fabrik","bones":["t1","t2","t3","t4"],"target":"target","iterations":20,"tolerance":0.5,
+            "limits":[[-180,180],[-60,60],[-60,60],[-60,60]]}"#,
+    );
+    let mut instance = Instance::new(&doc);
+    instance.set_ik_target(0, Some([60.0, 230.0]));
+    instance.update(&doc);
+    assert!(near(tip(&doc, &instance, "t4"), [60.0, 230.0], 0.5), "{:?}", tip(&doc, &instance, "t4"));
+    for bone in ["t2", "t3", "t4"] {
+        let rotation = instance.local().bones[doc.bone_index(bone).unwrap()].rotation;
+        assert!(rotation.abs() <= 60.0 + 1e-3, "{bone}: {rotation}");
+    }
+}
+
+#[test]
 fn a_target_below_its_own_chain_is_refused() {
     let err = load(
         r#"{"format":"gelenk","version":1,
