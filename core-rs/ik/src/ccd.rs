@@ -97,13 +97,7 @@ pub fn ccd(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
     }
     let parent = ik.parent_angle as f64;
     let base = |i: usize| if i == 0 { parent } else { 0.0 };
-    for (i, joint) in joints.iter_mut().enumerate() {
-        let relative = joint.angle as f64 - base(i);
-        let limited = clamp_to_limits(relative, joint);
-        if limited != wrap180(relative) {
-            joint.angle = wrap180(base(i) + limited) as f32;
-        }
-    }
+    clamp_joints(parent, joints);
 
     let mut stack = [Link::default(); STACK_JOINTS];
     let mut heap = Vec::new();
@@ -254,7 +248,20 @@ fn sweep((tx, ty): (f64, f64), links: &mut [Link], (mut ex, mut ey): (f64, f64))
 /// Clamps a relative angle to the joint's limits, wrapped into (−180, 180]: an angle outside
 /// goes to the nearer limit around the circle (a joint limited to [100, 170] asked for −170
 /// goes to 170, 20° away, not to 100).
-pub(crate) fn clamp_to_limits(relative: f64, joint: &Joint) -> f64 {
+/// Clamps every joint into its limits (the first relative to the parent's direction); joints
+/// already inside keep their bits.
+pub(crate) fn clamp_joints(parent: f64, joints: &mut [Joint]) {
+    for (i, joint) in joints.iter_mut().enumerate() {
+        let base = if i == 0 { parent } else { 0.0 };
+        let relative = joint.angle as f64 - base;
+        let limited = clamp_to_limits(relative, joint);
+        if limited != wrap180(relative) {
+            joint.angle = wrap180(base + limited) as f32;
+        }
+    }
+}
+
+fn clamp_to_limits(relative: f64, joint: &Joint) -> f64 {
     let r = wrap180(relative);
     let (lo, hi) = bounds(joint);
     if (lo <= r && r <= hi) || (lo <= -180.0 && hi >= 180.0) {

@@ -4,7 +4,7 @@
 //! to the angles after every pass, so the result always respects them.
 
 use crate::angle::wrap180;
-use crate::ccd::{clamp_to_limits, effector_of};
+use crate::ccd::{clamp_joints, effector_of};
 use crate::{Ccd, CcdResult, Joint};
 
 /// Chains up to this long keep their points on the stack.
@@ -26,7 +26,7 @@ pub fn fabrik(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
     let parent = ik.parent_angle as f64;
     let tolerance = (ik.tolerance as f64).max(0.0);
     let gap = |(x, y): (f64, f64)| (x - target.0).hypot(y - target.1);
-    limit(parent, joints);
+    clamp_joints(parent, joints);
 
     let mut stack = [(0.0, 0.0); STACK_POINTS];
     let mut heap = Vec::new();
@@ -43,7 +43,7 @@ pub fn fabrik(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
         reach(points, joints, target, true);
         reach(points, joints, origin, false);
         angles(points, parent, joints);
-        limit(parent, joints);
+        clamp_joints(parent, joints);
         iterations += 1;
         let now = gap(effector_of(origin, parent, joints));
         let stuck = (distance - now).abs() <= 1e-9 * distance.max(1.0);
@@ -111,17 +111,5 @@ fn angles(points: &[(f64, f64)], parent: f64, joints: &mut [Joint]) {
         let relative = if i == 0 { direction } else { wrap180(direction - world) };
         joint.angle = wrap180(relative) as f32;
         world = direction;
-    }
-}
-
-/// Clamps every joint into its limits (the first relative to the parent).
-fn limit(parent: f64, joints: &mut [Joint]) {
-    for (i, joint) in joints.iter_mut().enumerate() {
-        let base = if i == 0 { parent } else { 0.0 };
-        let relative = joint.angle as f64 - base;
-        let limited = clamp_to_limits(relative, joint);
-        if limited != wrap180(relative) {
-            joint.angle = wrap180(base + limited) as f32;
-        }
     }
 }
