@@ -317,10 +317,12 @@ for (const [crate, example] of [
       rows.push(["IK two-bone solve, native", `${r.nsPerSolve.toFixed(0)} ns`, "median"]);
       const ns = wasmNsPerSolve((n) => ikBench.twoBone(n));
       rows.push(["IK two-bone solve, wasm in Node", `${ns.toFixed(0)} ns`, "median"]);
-    } else if (r.solver === "ccd") {
-      const what = `IK CCD solve (${r.bones} bones, ${r.iterations} iterations${r.limits ? ", limits" : ""})`;
+    } else if (r.solver === "ccd" || r.solver === "fabrik") {
+      const name = r.solver === "ccd" ? "CCD" : "FABRIK";
+      const what = `IK ${name} solve (${r.bones} bones, ${r.iterations} iterations${r.limits ? ", limits" : ""})`;
       rows.push([`${what}, native`, `${(r.nsPerSolve / 1000).toFixed(2)} µs`, "median"]);
-      const ns = wasmNsPerSolve((n) => ikBench.ccd(r.limits, n));
+      const solve = r.solver === "ccd" ? ikBench.ccd.bind(ikBench) : ikBench.fabrik.bind(ikBench);
+      const ns = wasmNsPerSolve((n) => solve(r.limits, n));
       rows.push([`${what}, wasm in Node`, `${(ns / 1000).toFixed(2)} µs`, "median"]);
     } else if (r.particles) {
       const what = `cloth step (${r.particles} particles, ${r.links} links, ${r.iterations} iterations)`;

@@ -34,10 +34,13 @@ fn main() {
     println!(
         "{{\"solver\":\"twoBone\",\"targets\":{TARGETS},\"runs\":{runs},\"nsPerSolve\":{median:.1},\"minNsPerSolve\":{min:.1}}}"
     );
-    for limits in [false, true] {
-        let (median, min) = time(runs, || workload.ccd_pass(limits));
-        println!(
-            "{{\"solver\":\"ccd\",\"bones\":{CCD_BONES},\"iterations\":{CCD_ITERATIONS},\"limits\":{limits},\"targets\":{TARGETS},\"runs\":{runs},\"nsPerSolve\":{median:.1},\"minNsPerSolve\":{min:.1}}}"
-        );
+    for (solver, fabrik) in [("ccd", false), ("fabrik", true)] {
+        for limits in [false, true] {
+            let (median, min) =
+                time(runs, || if fabrik { workload.fabrik_pass(limits) } else { workload.ccd_pass(limits) });
+            println!(
+                "{{\"solver\":\"{solver}\",\"bones\":{CCD_BONES},\"iterations\":{CCD_ITERATIONS},\"limits\":{limits},\"targets\":{TARGETS},\"runs\":{runs},\"nsPerSolve\":{median:.1},\"minNsPerSolve\":{min:.1}}}"
+            );
+        }
     }
 }

@@ -36,21 +36,33 @@ pub fn fabrik(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
         heap.resize(joints.len() + 1, (0.0, 0.0));
         &mut heap
     };
+    // Without limits the passes work on the points alone; the angles are read once at the end.
+    let free = joints.iter().all(|j| j.min <= -180.0 && j.max >= 180.0);
     let mut iterations = 0;
     let mut distance = gap(effector_of(origin, parent, joints));
+    place(origin, parent, joints, points);
     while iterations < ik.iterations && distance > tolerance {
-        place(origin, parent, joints, points);
         reach(points, joints, target, true);
         reach(points, joints, origin, false);
-        angles(points, parent, joints);
-        clamp_joints(parent, joints);
+        if !free {
+            angles(points, parent, joints);
+            clamp_joints(parent, joints);
+            place(origin, parent, joints, points);
+        }
         iterations += 1;
-        let now = gap(effector_of(origin, parent, joints));
+        let now = gap(points[joints.len()]);
         let stuck = (distance - now).abs() <= 1e-9 * distance.max(1.0);
         distance = now;
         if stuck {
             break;
         }
+    }
+    if iterations > 0 {
+        if free {
+            angles(points, parent, joints);
+        }
+        // The distance the caller will see: from the angles as stored.
+        distance = gap(effector_of(origin, parent, joints));
     }
     CcdResult { iterations, distance: distance.min(f32::MAX as f64) as f32 }
 }

@@ -4,7 +4,7 @@
 //! 10-bone CCD chain, free and with ±150° limits, with 10 sweeps and zero tolerance (every
 //! sweep runs: the fixed worst case per solve).
 
-use crate::{ccd, two_bone, Bend, Ccd, Joint, TwoBone};
+use crate::{ccd, fabrik, two_bone, Bend, Ccd, Joint, TwoBone};
 use std::hint::black_box;
 
 /// Solves per pass.
@@ -71,15 +71,25 @@ impl Workload {
         }
     }
 
-    /// Solves the chain (with limits or free) towards every target once, each from the same
-    /// start pose ([`TARGETS`] solves).
+    /// Solves the chain (with limits or free) towards every target once by CCD, each from the
+    /// same start pose ([`TARGETS`] solves).
     pub fn ccd_pass(&mut self, limits: bool) {
+        self.chain_pass(limits, ccd);
+    }
+
+    /// [`Workload::ccd_pass`] by FABRIK ([`CCD_ITERATIONS`] passes, which may stop early when
+    /// a pass no longer gets closer).
+    pub fn fabrik_pass(&mut self, limits: bool) {
+        self.chain_pass(limits, fabrik);
+    }
+
+    fn chain_pass(&mut self, limits: bool, solve: fn(&Ccd, &mut [Joint]) -> crate::CcdResult) {
         let chain = &self.chains[usize::from(limits)];
         for &target in &self.targets {
             self.joints.clear();
             self.joints.extend_from_slice(chain);
             let ik = Ccd { origin: [0.0, 0.0], parent_angle: 0.0, target, iterations: CCD_ITERATIONS, tolerance: 0.0 };
-            black_box(ccd(black_box(&ik), &mut self.joints));
+            black_box(solve(black_box(&ik), &mut self.joints));
         }
     }
 }

@@ -75,6 +75,12 @@ impl IkBench {
             self.0.ccd_pass(limits);
         }
     }
+
+    pub fn fabrik(&mut self, limits: bool, passes: u32) {
+        for _ in 0..passes {
+            self.0.fabrik_pass(limits);
+        }
+    }
 }
 
 impl Default for IkBench {
