@@ -7,6 +7,7 @@
 mod bench;
 #[cfg(target_arch = "wasm32")]
 mod canvas;
+mod edit;
 #[cfg(target_arch = "wasm32")]
 mod gpu;
 mod mesh;
@@ -20,6 +21,7 @@ use wasm_bindgen::prelude::*;
 pub use bench::{ClothBench, IkBench, SkinningBench};
 #[cfg(target_arch = "wasm32")]
 pub use canvas::CanvasRenderer;
+pub use edit::Editor;
 #[cfg(target_arch = "wasm32")]
 pub use gpu::Gpu;
 

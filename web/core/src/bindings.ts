@@ -2,7 +2,19 @@
 // so the WebGPU build's generated types describe either.
 import type * as Wasm from "../dist/wasm/webgpu/gelenk.js";
 
-export type { CanvasRenderer, Character, Gpu, Project } from "../dist/wasm/webgpu/gelenk.js";
+export type {
+  CanvasRenderer,
+  Character,
+  Editor,
+  EditorBone,
+  EditorChange,
+  EditorHistory,
+  EditorIk,
+  EditorImage,
+  EditorSlot,
+  Gpu,
+  Project,
+} from "../dist/wasm/webgpu/gelenk.js";
 
 /** "webgpu": the default build; "webgl": the WebGL2 fallback build. */
 export type Flavor = "webgpu" | "webgl";

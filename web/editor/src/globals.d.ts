@@ -9,9 +9,20 @@ interface OverlayState {
   isShown(layer: "bones" | "meshes" | "weights" | "ik" | "cloth"): boolean;
 }
 
+/** What tests read of the edited document (`EditSession` in session.ts). */
+interface EditState {
+  readonly setupMode: boolean;
+  readonly editor: {
+    readonly version: number;
+    toJson(): string;
+    history(): { labels: string[]; position: number; open?: string };
+    bones(): { id: number; index: number; name: string; rotation: number }[];
+  };
+}
+
 declare global {
   interface Window {
     /** The running editor, for debugging from the console and for end-to-end tests. */
-    gelenk?: { player: Player; view: OverlayState };
+    gelenk?: { player: Player; view: OverlayState; session: EditState; autosave: { readonly savedVersion: number } };
   }
 }

@@ -131,6 +131,19 @@ export class PreviewMixer {
     }
   }
 
+  /**
+   * Plays the mode again from scratch, onto a character whose mixer was reset (after an
+   * edit). A layer that no longer fits the document (a renamed mask bone) is left out.
+   */
+  reapply(): void {
+    this.base = undefined;
+    try {
+      this.setMode(this.current);
+    } catch {
+      resetLayer(this.target, OVERLAY);
+    }
+  }
+
   /** Layer 1's weight in the layered mode (0–1). */
   setWeight(weight: number): void {
     this.overlayWeight = clamp(weight, 0, 1);

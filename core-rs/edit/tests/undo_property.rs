@@ -1,0 +1,209 @@
+//! The undo property (issue 7): random command sequences, valid and invalid, on the arm
+//! rig. A refused command changes nothing; every accepted one leaves a document that
+//! loads; undoing everything gives back the original exactly (its JSON) and redoing
+//! everything gives back the final one.
+
+mod common;
+
+use common::{arm, assert_loads, png};
+use gelenk_edit::{BoneId, BoneProps, Command, EditSession, IkId, ImageId, Named, Placement, SlotId, SlotProps};
+use gelenk_model::file::{BlendMode, IkBend, IkKind};
+use proptest::prelude::*;
+use std::sync::Arc;
+
+const NAMES: &[&str] =
+    &["root", "upper", "fore", "hand", "target", "a", "b", "<img src=x onerror=alert(1)>", "", " ", "arm"];
+
+#[derive(Debug, Clone)]
+enum Op {
+    AddBone { parent: u8, name: u8, world: bool, x: f32, y: f32, rotation: f32, length: f32 },
+    Delete { bone: u8, children: bool },
+    Rename { kind: u8, which: u8, name: u8 },
+    Reparent { bone: u8, parent: u8 },
+    SetBone { bone: u8, field: u8, value: f32 },
+    AddImage { name: u8, valid: bool },
+    AddSlot { bone: u8, name: u8, image: u8, x: f32 },
+    SetSlot { slot: u8, field: u8, value: f32 },
+    MoveSlot { slot: u8, index: usize },
+    AddIk { name: u8, first: u8, two: bool, target: u8 },
+    SetIk { ik: u8, mix: f32, bend: bool },
+    Begin,
+    Commit,
+    Cancel,
+    Undo,
+    Redo,
+}
+
+fn number() -> impl Strategy<Value = f32> {
+    prop_oneof![8 => -200.0f32..200.0, 1 => Just(f32::NAN), 1 => Just(f32::INFINITY), 1 => Just(1e30f32), 1 => Just(0.0f32)]
+}
+
+fn op() -> impl Strategy<Value = Op> {
+    let sel = any::<u8>;
+    prop_oneof![
+        (sel(), sel(), any::<bool>(), number(), number(), number(), number()).prop_map(
+            |(parent, name, world, x, y, rotation, length)| Op::AddBone { parent, name, world, x, y, rotation, length }
+        ),
+        (sel(), any::<bool>()).prop_map(|(bone, children)| Op::Delete { bone, children }),
+        (sel(), sel(), sel()).prop_map(|(kind, which, name)| Op::Rename { kind, which, name }),
+        (sel(), sel()).prop_map(|(bone, parent)| Op::Reparent { bone, parent }),
+        (sel(), sel(), number()).prop_map(|(bone, field, value)| Op::SetBone { bone, field, value }),
+        (sel(), any::<bool>()).prop_map(|(name, valid)| Op::AddImage { name, valid }),
+        (sel(), sel(), sel(), number()).prop_map(|(bone, name, image, x)| Op::AddSlot { bone, name, image, x }),
+        (sel(), sel(), number()).prop_map(|(slot, field, value)| Op::SetSlot { slot, field, value }),
+        (sel(), 0usize..6).prop_map(|(slot, index)| Op::MoveSlot { slot, index }),
+        (sel(), sel(), any::<bool>(), sel()).prop_map(|(name, first, two, target)| Op::AddIk {
+            name,
+            first,
+            two,
+            target
+        }),
+        (sel(), 0.0f32..1.5, any::<bool>()).prop_map(|(ik, mix, bend)| Op::SetIk { ik, mix, bend }),
+        Just(Op::Begin),
+        Just(Op::Commit),
+        Just(Op::Cancel),
+        Just(Op::Undo),
+        Just(Op::Redo),
+    ]
+}
+
+/// One of the ids, or (one time in len + 1) an id that does not exist.
+fn pick(ids: &[u32], sel: u8) -> u32 {
+    ids.get(sel as usize % (ids.len() + 1)).copied().unwrap_or(9999)
+}
+
+fn name(sel: u8) -> String {
+    NAMES[sel as usize % NAMES.len()].to_owned()
+}
+
+/// Runs one step of the sequence.
+fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
+    let bones: Vec<u32> = s.bones().iter().map(|b| b.id.0).collect();
+    let slots: Vec<u32> = s.slots().iter().map(|b| b.id.0).collect();
+    let images: Vec<u32> = s.images().iter().map(|b| b.0 .0).collect();
+    let iks: Vec<u32> = s.iks().iter().map(|b| b.0 .0).collect();
+    let bone = |sel| BoneId(pick(&bones, sel));
+    let command = match *op {
+        Op::AddBone { parent, name: n, world, x, y, rotation, length } => {
+            let parent = (parent % 5 != 0).then(|| bone(parent));
+            let at = if world { Placement::World { x, y } } else { Placement::Local { x, y } };
+            Command::AddBone { parent, name: name(n), at, rotation, length: length.abs() }
+        }
+        Op::Delete { bone: b, children } => Command::DeleteBone { bone: bone(b), with_children: children },
+        Op::Rename { kind, which, name: n } => {
+            let target = match kind % 4 {
+                0 => Named::Bone(bone(which)),
+                1 => Named::Slot(SlotId(pick(&slots, which))),
+                2 => Named::Image(ImageId(pick(&images, which))),
+                _ => Named::Ik(IkId(pick(&iks, which))),
+            };
+            Command::Rename { target, name: name(n) }
+        }
+        Op::Reparent { bone: b, parent } => {
+            Command::Reparent { bone: bone(b), parent: (parent % 4 != 0).then(|| bone(parent)) }
+        }
+        Op::SetBone { bone: b, field, value } => {
+            let mut props = BoneProps::default();
+            match field % 8 {
+                0 => props.x = Some(value),
+                1 => props.y = Some(value),
+                2 => props.rotation = Some(value),
+                3 => props.scale_x = Some(value),
+                4 => props.scale_y = Some(value),
+                5 => props.shear_x = Some(value),
+                6 => props.shear_y = Some(value),
+                _ => props.length = Some(value),
+            }
+            Command::SetBone { bone: bone(b), props }
+        }
+        Op::AddImage { name: n, valid } => {
+            let png: Arc<[u8]> = if valid { Arc::from(png(4, 6)) } else { Arc::from(&b"\x89PNG broken"[..]) };
+            Command::AddImage { name: name(n), png }
+        }
+        Op::AddSlot { bone: b, name: n, image, x } => Command::AddSlot {
+            bone: bone(b),
+            name: name(n),
+            image: ImageId(pick(&images, image)),
+            x,
+            y: 0.0,
+            rotation: 0.0,
+        },
+        Op::SetSlot { slot, field, value } => {
+            let mut props = SlotProps::default();
+            match field % 5 {
+                0 => props.color = Some(["ff0000ff", "00ff0080", "bad", "ffffffff"][(field / 5 % 4) as usize].into()),
+                1 => props.dark = Some((field % 2 == 0).then(|| "102030".into())),
+                2 => {
+                    props.blend =
+                        Some([BlendMode::Additive, BlendMode::Multiply, BlendMode::Normal][(field / 5 % 3) as usize])
+                }
+                3 => props.blur = Some(value),
+                _ => {
+                    props.attachment =
+                        Some(["arm", "skin", "nope"].get((field / 5 % 4) as usize).map(|s| s.to_string()))
+                }
+            }
+            Command::SetSlot { slot: SlotId(pick(&slots, slot)), props }
+        }
+        Op::MoveSlot { slot, index } => Command::MoveSlot { slot: SlotId(pick(&slots, slot)), index },
+        Op::AddIk { name: n, first, two, target } => {
+            let first = bone(first);
+            // The first bone's first child, when it has one: often a real chain.
+            let child = s.bones().iter().find(|b| b.parent == Some(first)).map(|b| b.id);
+            let chain = match (two, child) {
+                (true, Some(c)) => vec![first, c],
+                _ => vec![first],
+            };
+            let kind = if chain.len() == 2 { IkKind::TwoBone } else { IkKind::Aim };
+            Command::AddIk { name: name(n), kind, bones: chain, target: bone(target) }
+        }
+        Op::SetIk { ik, mix, bend } => Command::SetIk {
+            ik: IkId(pick(&iks, ik)),
+            mix: Some(mix),
+            bend: Some(if bend { IkBend::Negative } else { IkBend::Positive }),
+        },
+        Op::Begin => return s.begin("drag"),
+        Op::Commit => return s.commit().map(|_| ()),
+        Op::Cancel => return s.cancel().map(|_| ()),
+        Op::Undo => return s.undo().map(|_| ()),
+        Op::Redo => return s.redo().map(|_| ()),
+    };
+    s.apply(command).map(|_| ())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn undo_all_restores_the_original_and_redo_all_the_final(ops in prop::collection::vec(op(), 1..40)) {
+        let mut s = arm();
+        let original = s.to_json();
+        for op in &ops {
+            let before = s.to_json();
+            let version = s.version();
+            match step(&mut s, op) {
+                Err(_) => {
+                    prop_assert_eq!(&s.to_json(), &before, "a refused {:?} changed the document", op);
+                    prop_assert_eq!(s.version(), version);
+                }
+                Ok(()) => assert_loads(&s),
+            }
+        }
+        if s.history().open.is_some() {
+            s.commit().unwrap();
+        }
+        let last = s.to_json();
+        let mut undone = 0;
+        while s.can_undo() {
+            s.undo().unwrap();
+            assert_loads(&s);
+            undone += 1;
+        }
+        prop_assert_eq!(&s.to_json(), &original);
+        // Redo what undo-all undid (steps undone earlier in the sequence stay undone).
+        for _ in 0..undone {
+            s.redo().unwrap();
+        }
+        prop_assert_eq!(&s.to_json(), &last);
+    }
+}

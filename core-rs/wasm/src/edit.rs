@@ -1,0 +1,465 @@
+//! The editor's handle on the editable document (`gelenk-edit`): commands in, change
+//! sets out, undo and redo, and the current document as a [`Project`] to render. Commands
+//! take plain numbers and strings; ids are numbers that stay with a bone, slot, image or
+//! constraint through renames, deletes and undo. The rarely-changing structured values
+//! (the bone tree for a panel, the history) cross as plain objects whose TypeScript types
+//! are declared here, next to the code that builds them.
+
+use crate::{Character, Project};
+use gelenk_edit::names::{name_of, parse};
+use gelenk_edit::{
+    BoneId, BoneProps, ChangeSet, Command, EditError, EditSession, IkId, ImageId, Named, Placement, SlotId, SlotProps,
+};
+use gelenk_pose::Instance;
+use js_sys::{Array, Object, Reflect};
+use std::rc::Rc;
+use std::sync::Arc;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TYPES: &str = r#"
+/** What a command changed: the document version after it, the sections, what it created. */
+export interface EditorChange {
+  version: number;
+  sections: ("bones" | "slots" | "skins" | "images" | "ik" | "cloth" | "animations")[];
+  created?: number;
+}
+/** A bone of the document (setup pose), for the hierarchy and the inspector. */
+export interface EditorBone {
+  id: number;
+  /** Index in the document: the bone's index in `Project.boneNames()`. */
+  index: number;
+  name: string;
+  parent?: number;
+  x: number; y: number; rotation: number;
+  scaleX: number; scaleY: number; shearX: number; shearY: number;
+  length: number;
+  inherit: "normal" | "onlyTranslation" | "noRotationOrReflection" | "noScale" | "noScaleOrReflection";
+}
+/** A slot, in draw order (back to front). */
+export interface EditorSlot {
+  id: number;
+  name: string;
+  /** The bone's id. */
+  bone?: number;
+  attachment?: string;
+  /** Every attachment name the slot has, in any skin. */
+  attachments: string[];
+  color: string;
+  dark?: string;
+  blend: "normal" | "additive" | "multiply" | "screen";
+  blur: number;
+}
+export interface EditorImage { id: number; name: string; }
+export interface EditorIk {
+  id: number; name: string; kind: "aim" | "twoBone" | "ccd";
+  bones: string[]; target: string; mix: number; bend: "positive" | "negative";
+}
+/** Every step's label, oldest first; `position` of them are applied, the rest can be redone. */
+export interface EditorHistory { labels: string[]; position: number; open?: string; }
+"#;
+
+#[wasm_bindgen]
+extern "C" {
+    #[wasm_bindgen(typescript_type = "EditorChange")]
+    pub type EditorChange;
+    #[wasm_bindgen(typescript_type = "EditorBone[]")]
+    pub type EditorBones;
+    #[wasm_bindgen(typescript_type = "EditorSlot[]")]
+    pub type EditorSlots;
+    #[wasm_bindgen(typescript_type = "EditorImage[]")]
+    pub type EditorImages;
+    #[wasm_bindgen(typescript_type = "EditorIk[]")]
+    pub type EditorIks;
+    #[wasm_bindgen(typescript_type = "EditorHistory")]
+    pub type EditorHistory;
+}
+
+fn js_err(e: EditError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// A plain object from (key, value) pairs; undefined values are left out.
+fn object(fields: &[(&str, JsValue)]) -> Object {
+    let out = Object::new();
+    for (key, value) in fields {
+        if !value.is_undefined() {
+            let _ = Reflect::set(&out, &(*key).into(), value);
+        }
+    }
+    out
+}
+
+fn strings<'a>(items: impl Iterator<Item = &'a str>) -> JsValue {
+    items.map(JsValue::from_str).collect::<Array>().into()
+}
+
+fn opt<T: Into<JsValue>>(value: Option<T>) -> JsValue {
+    value.map_or(JsValue::UNDEFINED, Into::into)
+}
+
+fn change(c: ChangeSet) -> EditorChange {
+    let sections = c.sections.iter().map(|s| format!("{s:?}").to_lowercase());
+    let sections: Array = sections.map(|s| JsValue::from_str(&s)).collect();
+    object(&[("version", (c.version as f64).into()), ("sections", sections.into()), ("created", opt(c.created))])
+        .unchecked_into()
+}
+
+/// The editable document of a project and its undo history.
+#[wasm_bindgen]
+pub struct Editor {
+    session: EditSession,
+}
+
+#[wasm_bindgen]
+impl Editor {
+    /// A new, empty project (one root bone).
+    #[wasm_bindgen(constructor)]
+    pub fn new(name: &str) -> Result<Editor, JsError> {
+        EditSession::new(name).map(|session| Self { session }).map_err(js_err)
+    }
+
+    /// Opens a `.gelenk` file; a bad file throws an Error naming the problem.
+    pub fn load(bytes: &[u8]) -> Result<Editor, JsError> {
+        EditSession::load(bytes).map(|session| Self { session }).map_err(js_err)
+    }
+
+    /// The `.gelenk` bytes of the current document, for saving and autosave.
+    #[wasm_bindgen(js_name = toGelenk)]
+    pub fn to_gelenk(&self) -> Result<Vec<u8>, JsError> {
+        self.session.to_gelenk().map_err(js_err)
+    }
+
+    /// The document's JSON (without images), for comparing documents.
+    #[wasm_bindgen(js_name = toJson)]
+    pub fn to_json(&self) -> String {
+        self.session.to_json()
+    }
+
+    /// Counts up with every change (commands, undo, redo, cancel).
+    #[wasm_bindgen(getter)]
+    pub fn version(&self) -> f64 {
+        self.session.version() as f64
+    }
+
+    /// The current document as a new project (shares it: no copy).
+    pub fn project(&self) -> Project {
+        Project { doc: Rc::clone(self.session.document()) }
+    }
+
+    /// Points an existing project at the current document, so every holder of the
+    /// project sees the edit. A renderer drawing it needs `setProject` again only when
+    /// the change touched `"images"`.
+    #[wasm_bindgen(js_name = updateProject)]
+    pub fn update_project(&self, project: &mut Project) {
+        project.doc = Rc::clone(self.session.document());
+    }
+
+    /// Puts a character on the current document in its setup pose: the mixer starts
+    /// empty (the caller plays again what it played), the skin is kept.
+    #[wasm_bindgen(js_name = updateCharacter)]
+    pub fn update_character(&self, character: &mut Character) {
+        let doc = Rc::clone(self.session.document());
+        let skin = character.instance.skin().filter(|&s| s < doc.skins.len());
+        character.instance = Instance::new(&doc);
+        character.instance.set_skin(skin);
+        character.doc = doc;
+    }
+
+    fn run(&mut self, command: Command) -> Result<EditorChange, JsError> {
+        self.session.apply(command).map(change).map_err(js_err)
+    }
+
+    // --- bones ---
+
+    /// A bone under `parent` (undefined: a new root). With `world`, (x, y) is a world point
+    /// and `rotation`, `length` are a world direction and length; otherwise all are in the
+    /// parent's space.
+    #[wasm_bindgen(js_name = addBone)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_bone(
+        &mut self,
+        parent: Option<u32>,
+        name: String,
+        x: f32,
+        y: f32,
+        world: bool,
+        rotation: f32,
+        length: f32,
+    ) -> Result<EditorChange, JsError> {
+        let at = if world { Placement::World { x, y } } else { Placement::Local { x, y } };
+        self.run(Command::AddBone { parent: parent.map(BoneId), name, at, rotation, length })
+    }
+
+    /// Deletes a bone; its children go with it (`withChildren`) or move to its parent.
+    #[wasm_bindgen(js_name = deleteBone)]
+    pub fn delete_bone(&mut self, bone: u32, with_children: bool) -> Result<EditorChange, JsError> {
+        self.run(Command::DeleteBone { bone: BoneId(bone), with_children })
+    }
+
+    #[wasm_bindgen(js_name = renameBone)]
+    pub fn rename_bone(&mut self, bone: u32, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::Rename { target: Named::Bone(BoneId(bone)), name })
+    }
+
+    /// Moves a bone under `parent` (undefined: a root), keeping its world transform.
+    pub fn reparent(&mut self, bone: u32, parent: Option<u32>) -> Result<EditorChange, JsError> {
+        self.run(Command::Reparent { bone: BoneId(bone), parent: parent.map(BoneId) })
+    }
+
+    /// Sets one setup-pose property: "x", "y", "rotation", "scaleX", "scaleY", "shearX",
+    /// "shearY" or "length".
+    #[wasm_bindgen(js_name = setBone)]
+    pub fn set_bone(&mut self, bone: u32, property: &str, value: f32) -> Result<EditorChange, JsError> {
+        let mut props = BoneProps::default();
+        let field = match property {
+            "x" => &mut props.x,
+            "y" => &mut props.y,
+            "rotation" => &mut props.rotation,
+            "scaleX" => &mut props.scale_x,
+            "scaleY" => &mut props.scale_y,
+            "shearX" => &mut props.shear_x,
+            "shearY" => &mut props.shear_y,
+            "length" => &mut props.length,
+            other => return Err(JsError::new(&format!("bones have no property '{other}'"))),
+        };
+        *field = Some(value);
+        self.run(Command::SetBone { bone: BoneId(bone), props })
+    }
+
+    /// "normal", "onlyTranslation", "noRotationOrReflection", "noScale" or "noScaleOrReflection".
+    #[wasm_bindgen(js_name = setBoneInherit)]
+    pub fn set_bone_inherit(&mut self, bone: u32, inherit: &str) -> Result<EditorChange, JsError> {
+        let inherit = Some(parse("inherit mode", inherit).map_err(js_err)?);
+        self.run(Command::SetBone { bone: BoneId(bone), props: BoneProps { inherit, ..BoneProps::default() } })
+    }
+
+    // --- images and slots ---
+
+    /// An image asset from PNG bytes (checked by decoding).
+    #[wasm_bindgen(js_name = addImage)]
+    pub fn add_image(&mut self, name: String, png: &[u8]) -> Result<EditorChange, JsError> {
+        self.run(Command::AddImage { name, png: Arc::from(png) })
+    }
+
+    #[wasm_bindgen(js_name = renameImage)]
+    pub fn rename_image(&mut self, image: u32, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::Rename { target: Named::Image(ImageId(image)), name })
+    }
+
+    /// A slot on top of the draw order showing `image` centred at (x, y) in the bone's space.
+    #[wasm_bindgen(js_name = addSlot)]
+    pub fn add_slot(
+        &mut self,
+        bone: u32,
+        name: String,
+        image: u32,
+        x: f32,
+        y: f32,
+        rotation: f32,
+    ) -> Result<EditorChange, JsError> {
+        self.run(Command::AddSlot { bone: BoneId(bone), name, image: ImageId(image), x, y, rotation })
+    }
+
+    #[wasm_bindgen(js_name = renameSlot)]
+    pub fn rename_slot(&mut self, slot: u32, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::Rename { target: Named::Slot(SlotId(slot)), name })
+    }
+
+    /// Tint as "RRGGBBAA".
+    #[wasm_bindgen(js_name = setSlotColor)]
+    pub fn set_slot_color(&mut self, slot: u32, color: String) -> Result<EditorChange, JsError> {
+        self.set_slot(slot, SlotProps { color: Some(color), ..SlotProps::default() })
+    }
+
+    /// Dark tint as "RRGGBB"; undefined removes it.
+    #[wasm_bindgen(js_name = setSlotDark)]
+    pub fn set_slot_dark(&mut self, slot: u32, dark: Option<String>) -> Result<EditorChange, JsError> {
+        self.set_slot(slot, SlotProps { dark: Some(dark), ..SlotProps::default() })
+    }
+
+    /// "normal", "additive", "multiply" or "screen".
+    #[wasm_bindgen(js_name = setSlotBlend)]
+    pub fn set_slot_blend(&mut self, slot: u32, blend: &str) -> Result<EditorChange, JsError> {
+        let blend = Some(parse("blend mode", blend).map_err(js_err)?);
+        self.set_slot(slot, SlotProps { blend, ..SlotProps::default() })
+    }
+
+    #[wasm_bindgen(js_name = setSlotBlur)]
+    pub fn set_slot_blur(&mut self, slot: u32, blur: f32) -> Result<EditorChange, JsError> {
+        self.set_slot(slot, SlotProps { blur: Some(blur), ..SlotProps::default() })
+    }
+
+    /// The attachment shown in the setup pose; undefined shows nothing.
+    #[wasm_bindgen(js_name = setSlotAttachment)]
+    pub fn set_slot_attachment(&mut self, slot: u32, attachment: Option<String>) -> Result<EditorChange, JsError> {
+        self.set_slot(slot, SlotProps { attachment: Some(attachment), ..SlotProps::default() })
+    }
+
+    fn set_slot(&mut self, slot: u32, props: SlotProps) -> Result<EditorChange, JsError> {
+        self.run(Command::SetSlot { slot: SlotId(slot), props })
+    }
+
+    /// Moves a slot to `index` in the draw order (0: drawn first, at the back).
+    #[wasm_bindgen(js_name = moveSlot)]
+    pub fn move_slot(&mut self, slot: u32, index: usize) -> Result<EditorChange, JsError> {
+        self.run(Command::MoveSlot { slot: SlotId(slot), index })
+    }
+
+    // --- IK ---
+
+    /// `kind`: "aim" (one bone), "twoBone" (parent and child) or "ccd" (a chain).
+    #[wasm_bindgen(js_name = addIk)]
+    pub fn add_ik(&mut self, name: String, kind: &str, bones: Vec<u32>, target: u32) -> Result<EditorChange, JsError> {
+        let kind = parse("kind of IK (aim, twoBone, ccd)", kind).map_err(js_err)?;
+        let bones = bones.into_iter().map(BoneId).collect();
+        self.run(Command::AddIk { name, kind, bones, target: BoneId(target) })
+    }
+
+    #[wasm_bindgen(js_name = renameIk)]
+    pub fn rename_ik(&mut self, ik: u32, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::Rename { target: Named::Ik(IkId(ik)), name })
+    }
+
+    #[wasm_bindgen(js_name = setIkMix)]
+    pub fn set_ik_mix(&mut self, ik: u32, mix: f32) -> Result<EditorChange, JsError> {
+        self.run(Command::SetIk { ik: IkId(ik), mix: Some(mix), bend: None })
+    }
+
+    /// "positive" or "negative".
+    #[wasm_bindgen(js_name = setIkBend)]
+    pub fn set_ik_bend(&mut self, ik: u32, bend: &str) -> Result<EditorChange, JsError> {
+        let bend = Some(parse("bend direction", bend).map_err(js_err)?);
+        self.run(Command::SetIk { ik: IkId(ik), mix: None, bend })
+    }
+
+    // --- history ---
+
+    /// Opens a transaction: the commands until `commit` are one undo step (one drag).
+    pub fn begin(&mut self, label: &str) -> Result<(), JsError> {
+        self.session.begin(label).map_err(js_err)
+    }
+
+    /// Closes the transaction; true when it changed something.
+    pub fn commit(&mut self) -> Result<bool, JsError> {
+        self.session.commit().map_err(js_err)
+    }
+
+    /// Closes the transaction and undoes what it changed.
+    pub fn cancel(&mut self) -> Result<EditorChange, JsError> {
+        self.session.cancel().map(change).map_err(js_err)
+    }
+
+    pub fn undo(&mut self) -> Result<EditorChange, JsError> {
+        self.session.undo().map(change).map_err(js_err)
+    }
+
+    pub fn redo(&mut self) -> Result<EditorChange, JsError> {
+        self.session.redo().map(change).map_err(js_err)
+    }
+
+    #[wasm_bindgen(js_name = canUndo)]
+    pub fn can_undo(&self) -> bool {
+        self.session.can_undo()
+    }
+
+    #[wasm_bindgen(js_name = canRedo)]
+    pub fn can_redo(&self) -> bool {
+        self.session.can_redo()
+    }
+
+    pub fn history(&self) -> EditorHistory {
+        let h = self.session.history();
+        object(&[
+            ("labels", strings(h.labels.iter().map(String::as_str))),
+            ("position", (h.position as f64).into()),
+            ("open", opt(h.open)),
+        ])
+        .unchecked_into()
+    }
+
+    // --- reading the document ---
+
+    /// The bones in document order.
+    pub fn bones(&self) -> EditorBones {
+        let list: Array = self
+            .session
+            .bones()
+            .iter()
+            .map(|v| {
+                let b = v.bone;
+                let num = |n: f32| JsValue::from_f64(f64::from(n));
+                JsValue::from(object(&[
+                    ("id", v.id.0.into()),
+                    ("index", (v.index as f64).into()),
+                    ("name", b.name.as_str().into()),
+                    ("parent", opt(v.parent.map(|p| p.0))),
+                    ("x", num(b.x)),
+                    ("y", num(b.y)),
+                    ("rotation", num(b.rotation)),
+                    ("scaleX", num(b.scale_x)),
+                    ("scaleY", num(b.scale_y)),
+                    ("shearX", num(b.shear_x)),
+                    ("shearY", num(b.shear_y)),
+                    ("length", num(b.length)),
+                    ("inherit", name_of(&b.inherit).into()),
+                ]))
+            })
+            .collect();
+        list.unchecked_into()
+    }
+
+    /// The slots in draw order.
+    pub fn slots(&self) -> EditorSlots {
+        let list: Array = self
+            .session
+            .slots()
+            .iter()
+            .map(|v| {
+                let s = v.slot;
+                JsValue::from(object(&[
+                    ("id", v.id.0.into()),
+                    ("name", s.name.as_str().into()),
+                    ("bone", opt(v.bone.map(|b| b.0))),
+                    ("attachment", opt(s.attachment.as_deref())),
+                    ("attachments", strings(v.attachments.iter().map(|a| a.name.as_str()))),
+                    ("color", s.color.as_deref().unwrap_or("ffffffff").into()),
+                    ("dark", opt(s.dark.as_deref())),
+                    ("blend", name_of(&s.blend).into()),
+                    ("blur", f64::from(s.blur).into()),
+                ]))
+            })
+            .collect();
+        list.unchecked_into()
+    }
+
+    pub fn images(&self) -> EditorImages {
+        let list: Array = self
+            .session
+            .images()
+            .iter()
+            .map(|(id, name)| JsValue::from(object(&[("id", id.0.into()), ("name", (*name).into())])))
+            .collect();
+        list.unchecked_into()
+    }
+
+    pub fn iks(&self) -> EditorIks {
+        let list: Array = self
+            .session
+            .iks()
+            .iter()
+            .map(|(id, k)| {
+                JsValue::from(object(&[
+                    ("id", id.0.into()),
+                    ("name", k.name.as_str().into()),
+                    ("kind", name_of(&k.kind).into()),
+                    ("bones", strings(k.bones.iter().map(String::as_str))),
+                    ("target", k.target.as_str().into()),
+                    ("mix", f64::from(k.mix).into()),
+                    ("bend", name_of(&k.bend).into()),
+                ]))
+            })
+            .collect();
+        list.unchecked_into()
+    }
+}
