@@ -53,6 +53,12 @@ pub struct Renderer {
     blur_layout: wgpu::BindGroupLayout,
     composite_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
+    /// What belongs to this renderer's target alone; the rest is shared by [`Renderer::share`].
+    target: PerTarget,
+}
+
+/// A renderer's own buffers, textures and images (the pipelines above are shared).
+struct PerTarget {
     view_buffer: wgpu::Buffer,
     view_group: wgpu::BindGroup,
     images: Vec<wgpu::BindGroup>,
@@ -67,9 +73,37 @@ pub struct Renderer {
     plan: Vec<Plan>,
 }
 
+impl PerTarget {
+    fn new(device: &wgpu::Device, view_layout: &wgpu::BindGroupLayout) -> Self {
+        let view_buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("view"),
+            size: 16,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let view_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("view"),
+            layout: view_layout,
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: view_buffer.as_entire_binding() }],
+        });
+        Self {
+            view_buffer,
+            view_group,
+            images: Vec::new(),
+            vertices: GrowingBuffer::new("vertices", wgpu::BufferUsages::VERTEX),
+            indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
+            overlay_vertices: GrowingBuffer::new("overlay vertices", wgpu::BufferUsages::VERTEX),
+            overlay_indices: GrowingBuffer::new("overlay indices", wgpu::BufferUsages::INDEX),
+            msaa: None,
+            blur: BlurTargets::default(),
+            plan: Vec::new(),
+        }
+    }
+}
+
 /// Frees the renderer's own textures and buffers at once: on the web wgpu would leave
 /// them to the garbage collector. What it shares (pipelines, an [`ImageSet`]) stays.
-impl Drop for Renderer {
+impl Drop for PerTarget {
     fn drop(&mut self) {
         if let Some(msaa) = &self.msaa {
             msaa.texture().destroy();
@@ -309,21 +343,8 @@ impl Renderer {
             min_filter: wgpu::FilterMode::Linear,
             ..Default::default()
         });
-        let view_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("view"),
-            contents: bytemuck::cast_slice(&[0.0f32; 4]),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
-        let view_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("view"),
-            layout: &view_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: view_buffer.as_entire_binding() }],
-        });
+        let target = PerTarget::new(&device, &view_layout);
         Self {
-            vertices: GrowingBuffer::new("vertices", wgpu::BufferUsages::VERTEX),
-            indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
-            overlay_vertices: GrowingBuffer::new("overlay vertices", wgpu::BufferUsages::VERTEX),
-            overlay_indices: GrowingBuffer::new("overlay indices", wgpu::BufferUsages::INDEX),
             device,
             queue,
             format,
@@ -337,12 +358,7 @@ impl Renderer {
             blur_layout,
             composite_layout,
             sampler,
-            view_buffer,
-            view_group,
-            images: Vec::new(),
-            msaa: None,
-            blur: BlurTargets::default(),
-            plan: Vec::new(),
+            target,
         }
     }
 
@@ -350,25 +366,7 @@ impl Renderer {
     /// pipelines, layouts and sampler (so a page's canvases build them once) and owns
     /// its own buffers, multisampled and blur textures, and images.
     pub fn share(&self) -> Self {
-        // Every field is either shared (pipelines, layouts) or fresh (per target): one
-        // added to `Renderer` must be placed here too, and in `Drop` when it is per target.
-        let view_layout = self.pipelines[0].get_bind_group_layout(0);
-        let view_buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("view"),
-            size: 16,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let view_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("view"),
-            layout: &view_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: view_buffer.as_entire_binding() }],
-        });
         Self {
-            vertices: GrowingBuffer::new("vertices", wgpu::BufferUsages::VERTEX),
-            indices: GrowingBuffer::new("indices", wgpu::BufferUsages::INDEX),
-            overlay_vertices: GrowingBuffer::new("overlay vertices", wgpu::BufferUsages::VERTEX),
-            overlay_indices: GrowingBuffer::new("overlay indices", wgpu::BufferUsages::INDEX),
             device: self.device.clone(),
             queue: self.queue.clone(),
             format: self.format,
@@ -382,12 +380,7 @@ impl Renderer {
             blur_layout: self.blur_layout.clone(),
             composite_layout: self.composite_layout.clone(),
             sampler: self.sampler.clone(),
-            view_buffer,
-            view_group,
-            images: Vec::new(),
-            msaa: None,
-            blur: BlurTargets::default(),
-            plan: Vec::new(),
+            target: PerTarget::new(&self.device, &self.pipelines[0].get_bind_group_layout(0)),
         }
     }
 
@@ -411,13 +404,13 @@ impl Renderer {
 
     /// Uploads a document's images (premultiplied RGBA8), replacing earlier ones.
     pub fn set_images(&mut self, images: &[ImageAsset]) {
-        self.images = self.upload_images(images).groups;
+        self.target.images = self.upload_images(images).groups;
     }
 
     /// Draws with images uploaded once by this or a [`share`](Self::share)d renderer,
     /// replacing earlier ones.
     pub fn use_images(&mut self, images: &ImageSet) {
-        self.images = images.groups.clone();
+        self.target.images = images.groups.clone();
     }
 
     /// Uploads a document's images (premultiplied RGBA8) for any renderer that shares
@@ -482,23 +475,23 @@ impl Renderer {
         camera: &Camera,
         clear: [f64; 4],
     ) -> Result<(), RenderError> {
-        if let Some(b) = list.batches.iter().find(|b| b.image >= self.images.len()) {
+        if let Some(b) = list.batches.iter().find(|b| b.image >= self.target.images.len()) {
             return Err(RenderError::MissingImage(b.image));
         }
         let extent = target.texture().size();
         let (width, height) = (extent.width, extent.height);
-        self.queue.write_buffer(&self.view_buffer, 0, bytemuck::cast_slice(&camera.clip_transform()));
-        self.vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
-        self.indices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
+        self.queue.write_buffer(&self.target.view_buffer, 0, bytemuck::cast_slice(&camera.clip_transform()));
+        self.target.vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
+        self.target.indices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
         let overlay = overlay.filter(|o| !o.is_empty());
         if let Some(overlay) = overlay {
-            self.overlay_vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&overlay.vertices));
-            self.overlay_indices.write(&self.device, &self.queue, bytemuck::cast_slice(&overlay.indices));
+            self.target.overlay_vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&overlay.vertices));
+            self.target.overlay_indices.write(&self.device, &self.queue, bytemuck::cast_slice(&overlay.indices));
         }
         self.prepare_msaa(width, height);
         self.encode_blur_layers(encoder, list, camera, width, height);
 
-        let (view, resolve_target, store) = match &self.msaa {
+        let (view, resolve_target, store) = match &self.target.msaa {
             // The resolved target is what is kept; the samples need not be written back.
             Some(msaa) => (msaa, Some(target), wgpu::StoreOp::Discard),
             None => (target, None, wgpu::StoreOp::Store),
@@ -519,20 +512,20 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        if let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) {
+        if let (Some(vertices), Some(indices)) = (&self.target.vertices.buffer, &self.target.indices.buffer) {
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-            for (batch, plan) in list.batches.iter().zip(&self.plan) {
+            for (batch, plan) in list.batches.iter().zip(&self.target.plan) {
                 match *plan {
                     Plan::Direct => {
                         pass.set_pipeline(&self.pipelines[blend_index(batch.blend)]);
-                        pass.set_bind_group(0, &self.view_group, &[]);
-                        pass.set_bind_group(1, &self.images[batch.image], &[]);
+                        pass.set_bind_group(0, &self.target.view_group, &[]);
+                        pass.set_bind_group(1, &self.target.images[batch.image], &[]);
                         let start = batch.first_index;
                         pass.draw_indexed(start..start + batch.index_count, 0, 0..1);
                     }
                     Plan::Blurred { layer, rect } => {
-                        let Some(layer) = self.blur.layers.get(layer) else { continue };
+                        let Some(layer) = self.target.blur.layers.get(layer) else { continue };
                         pass.set_pipeline(&self.composites[blend_index(batch.blend)]);
                         pass.set_bind_group(0, &layer.composite_group, &[]);
                         pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
@@ -544,10 +537,10 @@ impl Renderer {
             }
         }
         if let (Some(overlay), Some(vertices), Some(indices)) =
-            (overlay, &self.overlay_vertices.buffer, &self.overlay_indices.buffer)
+            (overlay, &self.target.overlay_vertices.buffer, &self.target.overlay_indices.buffer)
         {
             pass.set_pipeline(&self.overlay_pipeline);
-            pass.set_bind_group(0, &self.view_group, &[]);
+            pass.set_bind_group(0, &self.target.view_group, &[]);
             pass.set_vertex_buffer(0, vertices.slice(..));
             pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..overlay.indices.len() as u32, 0, 0..1);
@@ -560,7 +553,7 @@ impl Renderer {
         if self.sample_count == 1 {
             return;
         }
-        let current = self.msaa.as_ref().map(|v| v.texture().size());
+        let current = self.target.msaa.as_ref().map(|v| v.texture().size());
         if current.is_some_and(|s| (s.width, s.height) == (width, height)) {
             return;
         }
@@ -574,7 +567,7 @@ impl Renderer {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         });
-        self.msaa = Some(texture.create_view(&wgpu::TextureViewDescriptor::default()));
+        self.target.msaa = Some(texture.create_view(&wgpu::TextureViewDescriptor::default()));
     }
 
     /// Plans every batch and records the layer, horizontal and vertical passes of the
@@ -587,21 +580,21 @@ impl Renderer {
         width: u32,
         height: u32,
     ) {
-        self.plan.clear();
-        self.blur.fit(width, height);
+        self.target.plan.clear();
+        self.target.blur.fit(width, height);
         let mut used = 0;
         for batch in &list.batches {
             let sigma = batch.blur * camera.pixels_per_unit.abs() / 2.0;
             // NaN and infinite radii (no valid document has them) draw sharp too.
             if !sigma.is_finite() || sigma < MIN_SIGMA {
-                self.plan.push(Plan::Direct);
+                self.target.plan.push(Plan::Direct);
                 continue;
             }
             let step = (3.0 * sigma / MAX_TAPS as f32).ceil().max(1.0);
             let taps = (3.0 * sigma / step).ceil().min(MAX_TAPS as f32);
             let reach = taps * step;
             let Some(content) = pixel_bounds(list, batch, camera, width, height) else {
-                self.plan.push(Plan::Hidden);
+                self.target.plan.push(Plan::Hidden);
                 continue;
             };
             // One pixel more for rasterisation and filtering at the triangles' edges.
@@ -610,20 +603,20 @@ impl Renderer {
                 clamp_rect(x0 - reach, y0, x1 + reach, y1, width, height),
                 clamp_rect(x0 - reach, y0 - reach, x1 + reach, y1 + reach, width, height),
             ) else {
-                self.plan.push(Plan::Hidden);
+                self.target.plan.push(Plan::Hidden);
                 continue;
             };
-            let tmp = self.blur.tmp(&self.device);
-            let layer = self.blur.layer(used, &self.device, &self.blur_layout, &self.composite_layout);
+            let tmp = self.target.blur.tmp(&self.device);
+            let layer = self.target.blur.layer(used, &self.device, &self.blur_layout, &self.composite_layout);
             let params = |direction: [f32; 2]| [direction[0], direction[1], sigma, step, taps, 0.0, 0.0, 0.0];
             self.queue.write_buffer(&layer.params_h, 0, bytemuck::cast_slice(&params([1.0, 0.0])));
             self.queue.write_buffer(&layer.params_v, 0, bytemuck::cast_slice(&params([0.0, 1.0])));
             {
                 let mut pass = begin_layer_pass(encoder, &layer.view, "blur layer");
-                if let (Some(vertices), Some(indices)) = (&self.vertices.buffer, &self.indices.buffer) {
+                if let (Some(vertices), Some(indices)) = (&self.target.vertices.buffer, &self.target.indices.buffer) {
                     pass.set_pipeline(&self.layer_pipeline);
-                    pass.set_bind_group(0, &self.view_group, &[]);
-                    pass.set_bind_group(1, &self.images[batch.image], &[]);
+                    pass.set_bind_group(0, &self.target.view_group, &[]);
+                    pass.set_bind_group(1, &self.target.images[batch.image], &[]);
                     pass.set_vertex_buffer(0, vertices.slice(..));
                     pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
                     let start = batch.first_index;
@@ -637,7 +630,7 @@ impl Renderer {
                 pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
                 pass.draw(0..3, 0..1);
             }
-            self.plan.push(Plan::Blurred { layer: used, rect: whole });
+            self.target.plan.push(Plan::Blurred { layer: used, rect: whole });
             used += 1;
         }
     }
