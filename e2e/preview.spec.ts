@@ -12,7 +12,7 @@ async function openEditor(page: Page): Promise<void> {
   page.on("pageerror", (e) => errors.push(e.message));
   await page.goto("./");
   await page.waitForFunction(() => (window.gelenk?.player.frames ?? 0) > 5, undefined, { timeout: 30_000 });
-  await expect(page.getByRole("complementary", { name: "Preview" })).toBeVisible();
+  await expect(page.getByRole("region", { name: "Preview" })).toBeVisible();
   expect(errors).toEqual([]);
 }
 
@@ -120,7 +120,7 @@ test("a screenshot of the editor with the preview panel", async ({ page }, info)
   await page.waitForFunction((n) => (window.gelenk?.player.frames ?? 0) > n + 2, await framesNow(page));
   // The panel has its own column: it does not cover the viewport, which fits the character.
   const canvas = await page.locator("#viewport").boundingBox();
-  const panel = await page.getByRole("complementary", { name: "Preview" }).boundingBox();
+  const panel = await page.getByRole("region", { name: "Preview" }).boundingBox();
   if (!canvas || !panel) throw new Error("no layout boxes");
   expect(panel.x).toBeGreaterThanOrEqual(canvas.x + canvas.width - 0.5);
   const rect = await page.evaluate(() => window.gelenk?.player.characterRect());

@@ -1,3 +1,12 @@
 export { parseBackground } from "./background.js";
-export { GelenkPlayerElement } from "./element.js";
-export { Player, type PlayerEvents, type PlayerOptions, type ScreenRect } from "./player.js";
+export { GelenkPlayerElement, type GelenkPlayerElementEvents } from "./element.js";
+export type { AnimationEvent, CompleteEvent, PlayerEvents, PlayerEventType } from "./events.js";
+export type { Fit } from "./fit.js";
+export {
+  type AddAnimationOptions,
+  type DebugOverlays,
+  Player,
+  type PlayerOptions,
+  type ScreenRect,
+  type SetAnimationOptions,
+} from "./player.js";

@@ -9,24 +9,42 @@ import {
   sharedGpu,
 } from "@gelenk/core";
 import { parseBackground } from "./background.js";
+import { Emitter, type PlayerEvents, type PlayerEventType, parseMixerEvent, toError } from "./events.js";
+import { type Fit, fitView, isFit, type View } from "./fit.js";
+import { acquireProject, sizeToElement } from "./load.js";
+import { type VisibilityWatch, watchVisibility } from "./visibility.js";
+
+/** Which editor overlays `debug` draws over the character. */
+export interface DebugOverlays {
+  bones?: boolean;
+  meshes?: boolean;
+  ik?: boolean;
+  cloth?: boolean;
+}
 
 export interface PlayerOptions {
   /** URL of a .gelenk file. One of `src` or `data` is required. */
   src?: string;
   /** The bytes of a .gelenk file. */
   data?: Uint8Array;
-  /** Animation to play; default: the first in the file (none: the setup pose). */
+  /** Animation (or blend space) to play on layer 0; default: the first in the file (none: the setup pose). */
   animation?: string;
+  /** Skin to show; default: the file's default skin. */
+  skin?: string;
   /** Loop the animation; default true. */
   loop?: boolean;
   /** Start playing at once; default true. */
   autoplay?: boolean;
   /** Playback speed factor; default 1. */
   speed?: number;
-  /** "transparent" (default), "#rgb" or "#rrggbb". */
-  background?: string;
+  /** How the character is framed: "contain" (default), "cover" or "none" (1 world unit = 1 CSS px). */
+  fit?: Fit;
   /** CSS pixels kept free around the character (its setup pose and every animation); default 16. */
   padding?: number;
+  /** "transparent" (default), "#rgb" or "#rrggbb". */
+  background?: string;
+  /** Draws bones and IK targets (`true`) or the chosen overlays over the character; default false. */
+  debug?: boolean | DebugOverlays;
   /** Force a wasm build ("webgpu" or "webgl"); default: WebGPU when available. */
   flavor?: Flavor;
 }
@@ -39,31 +57,49 @@ export interface ScreenRect {
   height: number;
 }
 
-/** What a player reports: `error` when a frame fails (the loop stops; nothing is thrown). */
-export interface PlayerEvents {
-  error: Error;
+export interface SetAnimationOptions {
+  /** Default true. */
+  loop?: boolean;
+  /** Crossfade from what the layer played, in seconds; default 0 (a cut). */
+  mix?: number;
+  /** This layer's speed factor; default 1. */
+  speed?: number;
+}
+
+export interface AddAnimationOptions {
+  /** Default true. */
+  loop?: boolean;
+  /** Seconds into the current entry to start; default: when its play-through ends. */
+  delay?: number;
+  /** Crossfade seconds; default 0. */
+  mix?: number;
 }
 
 /**
  * Plays one .gelenk file in a canvas: loads, fits the character, runs the frame loop.
  * Every player of a page draws on one GPU device (`sharedGpu`), and players of the same
  * file (the same `src` URL, or the same `data` array) share its loaded project and its
- * textures on the GPU.
+ * textures on the GPU. Methods never throw for names the file may lack (animations,
+ * skins, bones, parameters, IK constraints): they report to `on("error")` and return false.
  */
 export class Player {
   /** Frames drawn so far. */
   frames = 0;
-  private readonly listeners: { [K in keyof PlayerEvents]: Set<(event: PlayerEvents[K]) => void> } = {
-    error: new Set(),
-  };
+  private lastDrawCalls = 0;
+  private readonly emitter = new Emitter();
   private playing: boolean;
   private lastTimestamp: number | undefined;
   private frameRequest = 0;
   private readonly resizeObserver: ResizeObserver;
-  private view = { centerX: 0, centerY: 0, pixelsPerUnit: 1 };
+  private readonly visibility: VisibilityWatch;
+  private view: View = { centerX: 0, centerY: 0, pixelsPerUnit: 1 };
   private disposed = false;
+  private failed = false;
   /** The setup pose and every animation fit inside this box (world units). */
   private readonly contentBounds: Float32Array;
+  private fitMode: Fit;
+  private clear: [number, number, number, number];
+  private playSpeed: number;
 
   private constructor(
     readonly canvas: HTMLCanvasElement,
@@ -74,65 +110,96 @@ export class Player {
     readonly gpu: Gpu,
     private readonly renderer: CanvasRenderer,
     private readonly releaseProject: () => void,
-    private readonly options: Required<Omit<PlayerOptions, "src" | "data" | "flavor" | "animation" | "background">>,
-    private readonly clear: [number, number, number, number],
+    private readonly settings: { autoplay: boolean; speed: number; fit: Fit; padding: number; clear: Clear },
+    /** Name errors found while creating, reported once the caller could subscribe. */
+    startErrors: Error[],
+    /** The canvas the player made inside a container element (removed by `dispose`). */
+    private readonly ownCanvas: boolean,
   ) {
-    this.playing = options.autoplay;
+    this.playing = settings.autoplay;
+    this.playSpeed = settings.speed;
+    this.fitMode = settings.fit;
+    this.clear = settings.clear;
     const bounds = project.contentBounds();
     // A project that shows nothing has no bounds: frame the origin instead.
     this.contentBounds = bounds.every(Number.isFinite) ? bounds : new Float32Array([-1, -1, 1, 1]);
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(canvas);
+    this.visibility = watchVisibility(canvas, (visible) => this.visibilityChanged(visible));
     this.resize();
-    this.frameRequest = requestAnimationFrame(this.frame);
+    if (startErrors.length > 0) setTimeout(() => startErrors.forEach((e) => this.emitter.emit("error", e)), 0);
+    this.schedule();
   }
 
-  static async create(canvas: HTMLCanvasElement, options: PlayerOptions): Promise<Player> {
+  /**
+   * Loads the file and starts the player in `target`: a canvas, or an element the player
+   * fills with a canvas of its own. Rejects when the file cannot be loaded (an HTTP or
+   * network error, a corrupt or refused file) or an option is invalid, with a message that
+   * names the problem; nothing is drawn then. Unknown `animation` or `skin` names go to
+   * `on("error")` (right after this resolves) and the player shows the setup pose or skin.
+   */
+  static async create(target: HTMLCanvasElement | HTMLElement, options: PlayerOptions): Promise<Player> {
     const clear = parseBackground(options.background ?? "transparent");
+    const fit = options.fit ?? "contain";
+    if (!isFit(fit)) throw new Error(`fit "${fit}" is not "contain", "cover" or "none"`);
+    const speed = finite("speed", options.speed ?? 1);
+    const padding = finite("padding", options.padding ?? 16);
     const core = await loadCore(options.flavor);
     const shared = acquireProject(core, options);
-    let project: Project | undefined;
+    const ownCanvas = !(target instanceof HTMLCanvasElement);
+    let canvas: HTMLCanvasElement | undefined;
     let character: Character | undefined;
     let renderer: CanvasRenderer | undefined;
-    let gpu: Gpu;
+    const startErrors: Error[] = [];
     try {
-      project = await shared.project;
-      gpu = await sharedGpu(core);
+      const project = await shared.project;
+      const gpu = await sharedGpu(core);
       character = new core.wasm.Character(project);
       const animation = options.animation ?? project.animationNames()[0];
-      if (animation !== undefined) character.setAnimation(animation, options.loop ?? true);
+      if (animation !== undefined) {
+        try {
+          character.setAnimation(animation, options.loop ?? true);
+        } catch (error) {
+          startErrors.push(toError(error));
+        }
+      }
+      if (options.skin !== undefined) {
+        try {
+          character.setSkin(options.skin);
+        } catch (error) {
+          startErrors.push(toError(error));
+        }
+      }
+      canvas = target instanceof HTMLCanvasElement ? target : createCanvas(target);
       sizeToElement(canvas);
       renderer = gpu.createRenderer(canvas);
       renderer.setProject(project);
+      if (options.debug) setOverlays(renderer, options.debug);
+      return new Player(
+        canvas,
+        core,
+        project,
+        character,
+        gpu,
+        renderer,
+        shared.release,
+        { autoplay: options.autoplay ?? true, speed, fit, padding, clear },
+        startErrors,
+        ownCanvas,
+      );
     } catch (error) {
-      // Nothing is left behind in wasm memory when loading fails half-way.
+      // Nothing is left behind in wasm memory (or the page) when loading fails half-way.
       renderer?.free();
       character?.free();
+      if (ownCanvas) canvas?.remove();
       shared.release();
       throw error;
     }
-    return new Player(
-      canvas,
-      core,
-      project,
-      character,
-      gpu,
-      renderer,
-      shared.release,
-      {
-        loop: options.loop ?? true,
-        autoplay: options.autoplay ?? true,
-        speed: options.speed ?? 1,
-        padding: options.padding ?? 16,
-      },
-      clear,
-    );
   }
 
   /** Calls `handler` on each `type` event; returns the function that unsubscribes it. */
-  on<K extends keyof PlayerEvents>(type: K, handler: (event: PlayerEvents[K]) => void): () => void {
-    this.listeners[type].add(handler);
-    return () => this.listeners[type].delete(handler);
+  on<K extends PlayerEventType>(type: K, handler: (event: PlayerEvents[K]) => void): () => void {
+    return this.emitter.on(type, handler);
   }
 
   /** "WebGPU" or "WebGL2/GL". */
@@ -140,8 +207,24 @@ export class Player {
     return this.renderer.backend;
   }
 
+  /** Layer 0's time (seconds, or cycles for a blend space). */
   get time(): number {
     return this.character.time;
+  }
+
+  /** The character's draw calls in the last frame (one per batch sharing an image and blend mode; overlays not counted). */
+  get drawCalls(): number {
+    return this.lastDrawCalls;
+  }
+
+  /** Whether the animations advance (the player still draws while paused, e.g. IK targets). */
+  get paused(): boolean {
+    return !this.playing;
+  }
+
+  /** Whether the frame loop runs: false while off screen, in a hidden tab, after a failed frame or dispose. */
+  get running(): boolean {
+    return this.frameRequest !== 0;
   }
 
   play(): void {
@@ -152,8 +235,133 @@ export class Player {
     this.playing = false;
   }
 
+  /**
+   * Moves every layer forward by `seconds` now, firing the events it crosses (the next
+   * frame draws the result). With `pause()`, a page drives the player from its own clock.
+   */
+  advance(seconds: number): void {
+    if (!Number.isFinite(seconds)) {
+      this.fail(`advance: ${seconds} is not a finite time`);
+      return;
+    }
+    if (this.attempt(() => this.character.advance(seconds))) this.dispatchMixerEvents();
+  }
+
+  /** Jumps layer 0 to `seconds` without firing events. */
   seek(seconds: number): void {
-    this.character.setTime(seconds);
+    if (Number.isFinite(seconds)) this.character.setTime(seconds);
+    else this.fail(`seek: ${seconds} is not a finite time`);
+  }
+
+  get speed(): number {
+    return this.playSpeed;
+  }
+
+  /** The playback speed factor of every layer (0 freezes time, crossfades included). */
+  set speed(value: number) {
+    if (Number.isFinite(value)) this.playSpeed = value;
+    else this.fail(`speed ${value} is not a finite number`);
+  }
+
+  get fit(): Fit {
+    return this.fitMode;
+  }
+
+  set fit(value: Fit) {
+    if (!isFit(value)) {
+      this.fail(`fit "${value}" is not "contain", "cover" or "none"`);
+      return;
+    }
+    this.fitMode = value;
+    this.resize();
+  }
+
+  /** "transparent", "#rgb" or "#rrggbb"; anything else goes to `on("error")`. */
+  set background(text: string) {
+    this.attempt(() => {
+      this.clear = parseBackground(text);
+    });
+  }
+
+  /** Overlays drawn over the character: `true` for bones and IK targets, or a choice. */
+  set debug(value: boolean | DebugOverlays) {
+    setOverlays(this.renderer, value);
+  }
+
+  /**
+   * Plays `name` (an animation or blend space) on `layer` (0 is the base; higher layers
+   * play over it), crossfading over `mix` seconds from what the layer played.
+   */
+  setAnimation(layer: number, name: string, options: SetAnimationOptions = {}): boolean {
+    const { loop = true, mix = 0, speed = 1 } = options;
+    return this.attempt(() => this.character.setLayer(checkLayer(layer), name, loop, mix, speed));
+  }
+
+  /** Queues `name` on `layer` after `delay` seconds of the current entry (default: when it ends). */
+  addAnimation(layer: number, name: string, options: AddAnimationOptions = {}): boolean {
+    const { loop = true, delay, mix = 0 } = options;
+    return this.attempt(() => this.character.addLayer(checkLayer(layer), name, loop, mix, delay));
+  }
+
+  /** Stops what `layer` plays (and what is queued on it). */
+  clearAnimation(layer: number): boolean {
+    return this.attempt(() => this.character.clearLayer(checkLayer(layer)));
+  }
+
+  /** How much `layer` shows over the layers below it, 0–1. */
+  setLayerWeight(layer: number, weight: number): boolean {
+    return this.attempt(() => this.character.setLayerWeight(checkLayer(layer), weight));
+  }
+
+  /** Adds `layer`'s offsets from the setup pose instead of replacing the pose below. */
+  setLayerAdditive(layer: number, additive: boolean): boolean {
+    return this.attempt(() => this.character.setLayerAdditive(checkLayer(layer), additive));
+  }
+
+  /** Restricts `layer` to the named bones (and their descendants); an empty list removes the mask. */
+  setLayerMask(layer: number, bones: string[], recursive = true): boolean {
+    return this.attempt(() => this.character.setLayerMask(checkLayer(layer), bones, recursive));
+  }
+
+  /** Sets a blend-space parameter (e.g. the demo's "speed": 0 walks, 1 runs). */
+  setParameter(name: string, value: number): boolean {
+    return this.attempt(() => this.character.setParameter(name, value));
+  }
+
+  /** Shows the named skin; undefined returns to the default skin. */
+  setSkin(name: string | undefined): boolean {
+    return this.attempt(() => this.character.setSkin(name));
+  }
+
+  /**
+   * Aims the named IK constraint at (x, y) in CSS pixels from the canvas's top left (a
+   * pointer position), at `mix` (default 1: fully; `null` keeps the animation's mix).
+   */
+  setIkTarget(name: string, x: number, y: number, options: { mix?: number | null } = {}): boolean {
+    const { mix = 1 } = options;
+    const [wx, wy] = this.toWorld(x, y);
+    return this.attempt(() => {
+      this.character.setIkTarget(name, wx, wy);
+      this.character.setIkMix(name, mix ?? undefined);
+    });
+  }
+
+  /** Returns the named IK constraint to its target bone and its animated mix. */
+  clearIkTarget(name: string): boolean {
+    return this.attempt(() => {
+      this.character.clearIkTarget(name);
+      this.character.setIkMix(name, undefined);
+    });
+  }
+
+  /** `[x, y]` of a bone's origin in world units as of the last frame (`toScreen` converts it). */
+  boneWorldPosition(name: string): [number, number] | undefined {
+    const position = this.character.boneWorldPosition(name);
+    if (!position) {
+      this.fail(`no bone named '${name}'`);
+      return undefined;
+    }
+    return [position[0], position[1]];
   }
 
   /** Where the character's setup pose lies on the canvas, in CSS pixels. */
@@ -191,109 +399,119 @@ export class Player {
     if (this.disposed) return;
     this.disposed = true;
     cancelAnimationFrame(this.frameRequest);
+    this.frameRequest = 0;
     this.resizeObserver.disconnect();
+    this.visibility.stop();
     this.renderer.free();
     this.character.free();
     this.releaseProject();
-    this.listeners.error.clear();
+    this.emitter.clear();
+    if (this.ownCanvas) this.canvas.remove();
+  }
+
+  /** Runs a call into wasm; a thrown error goes to `on("error")` instead. */
+  private attempt(call: () => void): boolean {
+    if (this.disposed) return false;
+    try {
+      call();
+      return true;
+    } catch (error) {
+      this.emitter.emit("error", toError(error));
+      return false;
+    }
+  }
+
+  private fail(message: string): void {
+    this.emitter.emit("error", new Error(message));
   }
 
   private resize(): void {
+    if (this.disposed) return;
     sizeToElement(this.canvas);
     this.renderer.resize(this.canvas.width, this.canvas.height);
-    const [minX, minY, maxX, maxY] = this.contentBounds;
     const dpr = window.devicePixelRatio || 1;
-    const pad = this.options.padding * dpr;
-    const fit = Math.min(
-      (this.canvas.width - 2 * pad) / Math.max(1e-6, maxX - minX),
-      (this.canvas.height - 2 * pad) / Math.max(1e-6, maxY - minY),
-    );
-    this.view = { centerX: (minX + maxX) / 2, centerY: (minY + maxY) / 2, pixelsPerUnit: Math.max(1e-6, fit) };
+    const { width, height } = this.canvas;
+    this.view = fitView(this.contentBounds, this.fitMode, width, height, this.settings.padding * dpr, dpr);
+  }
+
+  private schedule(): void {
+    if (this.frameRequest === 0 && !this.disposed && !this.failed && this.visibility.visible) {
+      this.frameRequest = requestAnimationFrame(this.frame);
+    }
+  }
+
+  private visibilityChanged(visible: boolean): void {
+    if (visible) {
+      // Time stood still while hidden: no jump on return.
+      this.lastTimestamp = undefined;
+      this.schedule();
+    } else {
+      cancelAnimationFrame(this.frameRequest);
+      this.frameRequest = 0;
+    }
   }
 
   private readonly frame = (timestamp: number): void => {
+    this.frameRequest = 0;
     if (this.disposed) return;
     const dt = this.lastTimestamp === undefined ? 0 : Math.min(0.25, (timestamp - this.lastTimestamp) / 1000);
     this.lastTimestamp = timestamp;
     try {
-      if (this.playing) this.character.advance(dt * this.options.speed);
+      if (this.playing) {
+        this.character.advance(dt * this.playSpeed);
+        this.dispatchMixerEvents();
+        // A handler may have disposed the player.
+        if (this.disposed) return;
+      }
       this.character.update();
       const [r, g, b, a] = this.clear;
       const { centerX, centerY, pixelsPerUnit } = this.view;
-      this.renderer.render(this.character, centerX, centerY, pixelsPerUnit, r, g, b, a);
+      this.lastDrawCalls = this.renderer.render(this.character, centerX, centerY, pixelsPerUnit, r, g, b, a);
     } catch (error) {
       // A frame never throws: the loop stops and the error goes to on("error").
-      this.emit("error", error instanceof Error ? error : new Error(String(error)));
+      this.failed = true;
+      this.emitter.emit("error", toError(error));
       return;
     }
     this.frames++;
-    this.frameRequest = requestAnimationFrame(this.frame);
+    if (this.frames === 1) this.emitter.emit("loaded", undefined);
+    this.schedule();
   };
 
-  private emit<K extends keyof PlayerEvents>(type: K, event: PlayerEvents[K]): void {
-    if (this.listeners[type].size === 0) console.error("gelenk player:", event);
-    for (const handler of this.listeners[type]) handler(event);
+  private dispatchMixerEvents(): void {
+    if (this.character.eventCount() === 0) return;
+    for (const raw of this.character.takeEvents()) {
+      const parsed = parseMixerEvent(raw);
+      if (parsed?.type === "event") this.emitter.emit("event", parsed.event);
+      else if (parsed?.type === "complete") this.emitter.emit("complete", parsed.event);
+    }
   }
 }
 
-/** A loaded project shared by the players of one file, freed with its last player. */
-interface SharedProject {
-  readonly project: Promise<Project>;
-  users: number;
+type Clear = [number, number, number, number];
+
+function finite(what: string, value: number): number {
+  if (!Number.isFinite(value)) throw new Error(`${what} ${value} is not a finite number`);
+  return value;
 }
 
-/** Per wasm build: the projects in use, by URL or by the `data` array itself. */
-const projects = new Map<Flavor, Map<string | Uint8Array, SharedProject>>();
-
-/** The project of `options` (`src` or `data`), loaded once while players use it. */
-function acquireProject(core: Core, options: PlayerOptions): { project: Promise<Project>; release: () => void } {
-  let byKey = projects.get(core.flavor);
-  if (!byKey) {
-    byKey = new Map();
-    projects.set(core.flavor, byKey);
-  }
-  const key = options.data ?? new URL(options.src ?? "", document.baseURI).href;
-  let shared = byKey.get(key);
-  if (!shared) {
-    const data = options.data;
-    const load = async () => core.wasm.Project.load(data ?? (await fetchBytes(options.src)));
-    const entry: SharedProject = { project: load(), users: 0 };
-    // A failed load is forgotten at once, so that the next player tries again.
-    entry.project.catch(() => {
-      if (byKey.get(key) === entry) byKey.delete(key);
-    });
-    byKey.set(key, entry);
-    shared = entry;
-  }
-  const entry = shared;
-  entry.users++;
-  let released = false;
-  const release = () => {
-    if (released) return;
-    released = true;
-    entry.users--;
-    if (entry.users > 0) return;
-    if (byKey.get(key) === entry) byKey.delete(key);
-    entry.project.then(
-      (project) => project.free(),
-      () => {},
-    );
-  };
-  return { project: entry.project, release };
+/** Layers are small non-negative integers; the core says which are in range. */
+function checkLayer(layer: number): number {
+  if (!Number.isInteger(layer) || layer < 0) throw new Error(`layer ${layer} is not a layer number (0, 1, 2…)`);
+  return layer;
 }
 
-async function fetchBytes(src: string | undefined): Promise<Uint8Array> {
-  if (!src) throw new Error("the player needs `src` (a URL) or `data` (the file's bytes)");
-  const response = await fetch(src);
-  if (!response.ok) throw new Error(`could not load ${src}: HTTP ${response.status}`);
-  return new Uint8Array(await response.arrayBuffer());
+function setOverlays(renderer: CanvasRenderer, debug: boolean | DebugOverlays): void {
+  const o: DebugOverlays = debug === true ? { bones: true, ik: true } : debug === false ? {} : debug;
+  renderer.setOverlays(o.bones ?? false, o.meshes ?? false, o.ik ?? false, o.cloth ?? false);
 }
 
-/** Gives the canvas a drawing buffer of its CSS size in device pixels (crisp on HiDPI). */
-function sizeToElement(canvas: HTMLCanvasElement): void {
-  const dpr = window.devicePixelRatio || 1;
-  const width = Math.max(1, Math.round(canvas.clientWidth * dpr));
-  const height = Math.max(1, Math.round(canvas.clientHeight * dpr));
-  if (canvas.width !== width) canvas.width = width;
-  if (canvas.height !== height) canvas.height = height;
+/** A canvas that fills `container` (the player sizes its drawing buffer to it). */
+function createCanvas(container: HTMLElement): HTMLCanvasElement {
+  const canvas = document.createElement("canvas");
+  canvas.style.display = "block";
+  canvas.style.width = "100%";
+  canvas.style.height = "100%";
+  container.append(canvas);
+  return canvas;
 }
