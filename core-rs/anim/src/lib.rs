@@ -3,6 +3,7 @@
 //! animations. Pure functions of (document, mixer state, time).
 
 pub mod blend;
+mod bones;
 mod local_pose;
 mod mixer;
 pub mod sample;

@@ -1,7 +1,7 @@
 //! The local (parent-relative) pose of one instance: what timelines and the mixer write.
 
 use crate::sample::{lerp, lerp_angle, sample, Interpolate};
-use gelenk_model::{Animation, DeformTimeline, Document, IkValue, Property, Segment, Transform};
+use gelenk_model::{Animation, DeformTimeline, Document, IkValue, Samples, Transform};
 
 /// A slot's animated state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -142,38 +142,17 @@ pub fn lerp_transform(a: &Transform, b: &Transform, x: f32) -> Transform {
 /// Poses `pose` with `animation` at `time` (seconds on the animation's own time line) for
 /// the bones in `mask`: bone keys are offsets from the setup pose (rotation, translation
 /// and shear add, scale multiplies); slot keys and draw order set absolute values.
-pub fn apply_animation(doc: &Document, animation: &Animation, time: f32, pose: &mut LocalPose, mask: Mask<'_>) {
-    let channels = &animation.bones;
-    let at = channels.at(time);
-    // One loop per property, so that the loop body does not branch on it.
-    for (property, range) in channels.groups() {
-        for index in range {
-            let i = channels.channels[index].bone;
-            if !mask.has(i) {
-                continue;
-            }
-            let (Some(setup), Some(bone)) = (doc.bones.get(i), pose.bones.get_mut(i)) else {
-                continue;
-            };
-            let setup = &setup.setup;
-            let Segment { a, b, x } = channels.segment(&at, index);
-            match property {
-                Property::Rotate => bone.rotation = setup.rotation + lerp_angle(a[0], b[0], x),
-                Property::Translate => {
-                    bone.x = setup.x + lerp(a[0], b[0], x);
-                    bone.y = setup.y + lerp(a[1], b[1], x);
-                }
-                Property::Scale => {
-                    bone.scale_x = setup.scale_x * lerp(a[0], b[0], x);
-                    bone.scale_y = setup.scale_y * lerp(a[1], b[1], x);
-                }
-                Property::Shear => {
-                    bone.shear_x = setup.shear_x + lerp_angle(a[0], b[0], x);
-                    bone.shear_y = setup.shear_y + lerp_angle(a[1], b[1], x);
-                }
-            }
-        }
-    }
+/// `samples` is scratch space (see [`Samples`]).
+pub fn apply_animation(
+    doc: &Document,
+    animation: &Animation,
+    time: f32,
+    pose: &mut LocalPose,
+    mask: Mask<'_>,
+    samples: &mut Samples,
+) {
+    animation.bones.sample_into(time, mask.0, samples);
+    crate::bones::apply((&animation.bones, samples), &doc.bones, &mut pose.bones);
     for timeline in &animation.slots {
         let Some(slot) = doc.slots.get(timeline.slot) else {
             continue;

@@ -4,8 +4,9 @@
 //! difference from the setup pose), weighted, and crossfade to a new animation.
 
 use crate::blend::blend_weights;
+use crate::bones;
 use crate::local_pose::{apply_animation, ik_bone, LocalPose, Mask};
-use gelenk_model::{BlendSpace, Document, Transform};
+use gelenk_model::{Animation, BlendSpace, Document, Samples, Transform};
 use std::collections::VecDeque;
 
 /// What a layer plays.
@@ -110,6 +111,8 @@ struct Scratch {
     /// Per animation: whether it keys slots, deforms, draw order or IK (if not, mixing
     /// skips them).
     keys_slots: Vec<bool>,
+    /// Bone channel values of the two animations of a crossfade.
+    samples: [Samples; 2],
 }
 
 /// Layers an instance may have; calls naming a higher layer are ignored.
@@ -131,7 +134,7 @@ impl Mixer {
     pub fn new(doc: &Document) -> Self {
         let max_points = doc.blend_spaces.iter().map(|b| b.points.len()).max().unwrap_or(0);
         let pose = LocalPose::setup(doc);
-        Self {
+        let mut mixer = Self {
             layers: Vec::new(),
             parameters: vec![0.0; doc.parameters.len()],
             events: Vec::with_capacity(16),
@@ -149,8 +152,14 @@ impl Mixer {
                         !a.slots.is_empty() || !a.draw_order.is_empty() || !a.deform.is_empty() || !a.ik.is_empty()
                     })
                     .collect(),
+                samples: Default::default(),
             },
+        };
+        let channels = doc.animations.iter().map(|a| a.bones.channels.len()).max().unwrap_or(0);
+        for samples in &mut mixer.scratch.samples {
+            samples.reserve(channels);
         }
+        mixer
     }
 
     /// The layer, created on first use; `None` beyond [`MAX_LAYERS`] (calls naming such a
@@ -377,13 +386,22 @@ impl Mixer {
                 // A full-weight layer of plain animations replaces keyed values (in its
                 // mask) outright: write straight into the pose, no copies.
                 match from {
-                    None => apply_entry(doc, current, pose, mask),
-                    Some(from) => {
-                        s.result.copy_from(pose);
-                        apply_entry(doc, current, &mut s.result, mask);
-                        apply_entry(doc, from, pose, mask);
-                        pose.mix_towards(&s.result, m, mask, slots, doc);
-                    }
+                    None => apply_entry(doc, current, pose, mask, &mut s.samples[0]),
+                    Some(from) => match (slots, entry_animation(doc, from), entry_animation(doc, current)) {
+                        // Bones only: both animations in one pass, no second pose.
+                        (false, Some((fa, ft)), Some((ca, ct))) => {
+                            let [fs, cs] = &mut s.samples;
+                            fa.bones.sample_into(ft, mask.0, fs);
+                            ca.bones.sample_into(ct, mask.0, cs);
+                            bones::crossfade((&fa.bones, fs), (&ca.bones, cs), m, &doc.bones, &mut pose.bones);
+                        }
+                        _ => {
+                            s.result.copy_from(pose);
+                            apply_entry(doc, current, &mut s.result, mask, &mut s.samples[0]);
+                            apply_entry(doc, from, pose, mask, &mut s.samples[0]);
+                            pose.mix_towards(&s.result, m, mask, slots, doc);
+                        }
+                    },
                 }
                 continue;
             }
@@ -394,10 +412,10 @@ impl Mixer {
             }
             s.result.copy_from(&s.base);
             let frame = Frame { doc, mask, parameters: &self.parameters, base: &s.base, slots };
-            frame.evaluate(current, &mut s.result, &mut s.point, &mut s.weights);
+            frame.evaluate(current, &mut s.result, &mut s.point, &mut s.weights, &mut s.samples[0]);
             if let Some(from) = from {
                 s.from.copy_from(&s.base);
-                frame.evaluate(from, &mut s.from, &mut s.point, &mut s.weights);
+                frame.evaluate(from, &mut s.from, &mut s.point, &mut s.weights, &mut s.samples[0]);
                 s.result.mix_towards(&s.from, 1.0 - m, mask, slots, doc);
             }
             if layer.additive {
@@ -411,14 +429,19 @@ impl Mixer {
 
 /// Poses `target` with an animation entry at its current time (keyed values replace
 /// what `target` holds, in the mask).
-fn apply_entry(doc: &Document, entry: &Entry, target: &mut LocalPose, mask: Mask<'_>) {
+fn apply_entry(doc: &Document, entry: &Entry, target: &mut LocalPose, mask: Mask<'_>, samples: &mut Samples) {
+    if let Some((anim, time)) = entry_animation(doc, entry) {
+        apply_animation(doc, anim, time, target, mask, samples);
+    }
+}
+
+/// An animation entry's animation and the time on its own time line.
+fn entry_animation<'d>(doc: &'d Document, entry: &Entry) -> Option<(&'d Animation, f32)> {
     let Source::Animation(i) = entry.source else {
-        return;
+        return None;
     };
-    let (Some(anim), Some((start, end))) = (doc.animations.get(i), range(doc, i, &entry.options)) else {
-        return;
-    };
-    apply_animation(doc, anim, animation_time(start, end, entry.time, entry.options.looping), target, mask);
+    let (anim, (start, end)) = (doc.animations.get(i)?, range(doc, i, &entry.options)?);
+    Some((anim, animation_time(start, end, entry.time, entry.options.looping)))
 }
 
 /// The length of one play-through: the animation's range in seconds, or one cycle for a
@@ -613,11 +636,18 @@ struct Frame<'a> {
 
 impl Frame<'_> {
     /// Poses `target` (a copy of the base pose) with an entry's animation or blend space;
-    /// `point` and `weights` are scratch space.
-    fn evaluate(&self, entry: &Entry, target: &mut LocalPose, point: &mut LocalPose, weights: &mut [f32]) {
+    /// `point`, `weights` and `samples` are scratch space.
+    fn evaluate(
+        &self,
+        entry: &Entry,
+        target: &mut LocalPose,
+        point: &mut LocalPose,
+        weights: &mut [f32],
+        samples: &mut Samples,
+    ) {
         let doc = self.doc;
         match entry.source {
-            Source::Animation(_) => apply_entry(doc, entry, target, self.mask),
+            Source::Animation(_) => apply_entry(doc, entry, target, self.mask, samples),
             Source::BlendSpace(space) => {
                 let Some(space) = doc.blend_spaces.get(space) else {
                     return;
@@ -633,7 +663,7 @@ impl Frame<'_> {
                         continue;
                     };
                     point.copy_from(self.base);
-                    apply_animation(doc, anim, cycle * anim.duration, point, self.mask);
+                    apply_animation(doc, anim, cycle * anim.duration, point, self.mask, samples);
                     total += w;
                     target.mix_towards(point, w / total, self.mask, self.slots, doc);
                 }

@@ -2,30 +2,12 @@
 //! curve, interpolated linearly (rotation along the shorter arc).
 
 use gelenk_model::Key;
+pub use gelenk_model::{round, wrap_degrees};
 
 /// Linear interpolation, `a` at `x = 0` and `b` at `x = 1` (the design thesis's eq. 2.1
 /// has the operands swapped; this is the corrected form).
 pub fn lerp(a: f32, b: f32, x: f32) -> f32 {
     a + (b - a) * x
-}
-
-/// Wraps an angle difference in degrees into [-180, 180].
-pub fn wrap_degrees(delta: f32) -> f32 {
-    if delta.abs() <= 180.0 {
-        delta
-    } else {
-        delta - 360.0 * round(delta / 360.0)
-    }
-}
-
-/// Rounds to the nearest whole number through an integer conversion, which compiles to
-/// one instruction where `f32::round` is a library call (x86-64 baseline, wasm).
-pub fn round(x: f32) -> f32 {
-    if x.abs() < 1e9 {
-        (x + 0.5f32.copysign(x)) as i32 as f32
-    } else {
-        x.round()
-    }
 }
 
 /// Rotation from `a` towards `b` along the shorter arc.

@@ -1,10 +1,12 @@
 //! The sampling form of an animation's bone keys. Every keyed property of every bone is a
-//! channel over flat arrays (times, values and curve shapes kept apart, so that finding a
-//! time touches only the times), grouped by property so that applying them needs no
-//! branch per channel. A grid over the animation's time line holds, per cell and channel,
-//! the last key before the cell: sampling all channels at one time finds the cell once,
-//! and each channel's segment then in one branch-free step.
+//! channel over one flat key array, grouped by property so that applying them needs no
+//! branch per channel. A key carries what sampling its segment needs (value, change to
+//! the next key, the easing polynomial), so a sample reads one key and the next key's
+//! time. A grid over the animation's time line holds, per cell and channel, the last key
+//! before the cell: sampling all channels at one time finds the cell once, and each
+//! channel's segment then in one branch-free step.
 
+use crate::lanes::F4;
 use crate::{Curve, Key, Shape};
 use std::ops::Range;
 
@@ -36,12 +38,41 @@ pub struct Channel {
     last: usize,
 }
 
-/// The keys around a time and the eased fraction between them (0 at `a`, 1 at `b`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Segment {
-    pub a: [f32; 2],
-    pub b: [f32; 2],
-    pub x: f32,
+/// Wraps an angle difference in degrees into [-180, 180].
+#[inline]
+pub fn wrap_degrees(delta: f32) -> f32 {
+    if delta.abs() <= 180.0 {
+        delta
+    } else {
+        wrap_far(delta)
+    }
+}
+
+/// The rare case of [`wrap_degrees`], out of line: inlined, the compiler would divide on
+/// every call to avoid the (well predicted) branch.
+#[cold]
+#[inline(never)]
+fn wrap_far(delta: f32) -> f32 {
+    delta - 360.0 * round(delta / 360.0)
+}
+
+/// Rounds to the nearest whole number (halves away from zero) through an integer
+/// conversion, which compiles to one instruction where `f32::round` is a library call
+/// (x86-64 baseline, wasm). From 1e9 up every `f32` is whole already (as are infinities
+/// and NaN): no library call that the compiler would make on both paths of a select.
+pub fn round(x: f32) -> f32 {
+    if x.abs() < 1e9 {
+        (x + 0.5f32.copysign(x)) as i32 as f32
+    } else {
+        x
+    }
+}
+
+impl Property {
+    /// Whether the values are angles, which interpolate along the shorter arc.
+    pub fn is_angle(self) -> bool {
+        matches!(self, Property::Rotate | Property::Shear)
+    }
 }
 
 /// Grid entries per key, at most: bounds the grid's memory by the keys'.
@@ -56,6 +87,11 @@ const NAMED: [Curve; 3] = [Curve::Linear, Curve::Stepped, Curve::Smoothstep];
 pub struct BoneChannels {
     /// Ordered by property, then bone.
     pub channels: Vec<Channel>,
+    /// Where each property's channels start, in [`Property::ALL`] order, and their end.
+    starts: [usize; 5],
+    /// Per property, a bit per bone: whether a channel keys it (`words` per property).
+    keyed: Vec<u64>,
+    words: usize,
     /// Every channel's keys and sentinel, one after the other.
     keys: Vec<KeyPoint>,
     shapes: Vec<Shape>,
@@ -68,20 +104,28 @@ pub struct BoneChannels {
     one_step: bool,
 }
 
-/// A key as sampling reads it: a key and the next one usually share a cache line.
+/// A key as sampling reads it, with its segment to the next key.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct KeyPoint {
     time: f32,
     /// 1 / (time to the next key), or 0 (before the sentinel, or at equal times).
     inverse_gap: f32,
     value: [f32; 2],
+    /// The next key's value minus this one's (for angles along the shorter arc): the
+    /// value at eased fraction e is `value + delta · e`, as `lerp` and `lerp_angle` give.
+    delta: [f32; 2],
+    /// The curve to the next key: its value fraction as a cubic in the curve parameter.
+    ease: [f32; 3],
     /// The curve to the next key, as an index into the shapes.
     shape: u32,
+    /// `shape` where the curve parameter must be solved for from the time fraction (a
+    /// Bézier), else 0 (the parameter is the time fraction).
+    solve: u32,
 }
 
 /// Where a time falls in the grid, from [`BoneChannels::at`].
 #[derive(Debug, Clone, Copy)]
-pub struct At<'a> {
+struct At<'a> {
     time: f32,
     row: &'a [u32],
 }
@@ -96,27 +140,50 @@ impl BoneChannels {
             self.shapes = NAMED.iter().map(Shape::of).collect();
         }
         let first = self.keys.len();
+        let change = |a: f32, b: f32| if property.is_angle() { wrap_degrees(b - a) } else { b - a };
         for (i, k) in keys.iter().enumerate() {
-            let next = keys.get(i + 1).map_or(f32::INFINITY, |n| n.time);
+            let next = keys.get(i + 1);
+            let next_time = next.map_or(f32::INFINITY, |n| n.time);
+            let next_value = next.map_or(k.value, |n| n.value);
             // Named curves share one shape each; every Bézier key has its own.
             let shape = NAMED.iter().position(|c| *c == k.curve).unwrap_or_else(|| {
                 self.shapes.push(Shape::of(&k.curve));
                 self.shapes.len() - 1
             });
+            let s = &self.shapes[shape];
             self.keys.push(KeyPoint {
                 time: k.time,
-                inverse_gap: if next > k.time { 1.0 / (next - k.time) } else { 0.0 },
+                inverse_gap: if next_time > k.time { 1.0 / (next_time - k.time) } else { 0.0 },
                 value: k.value,
+                delta: [change(k.value[0], next_value[0]), change(k.value[1], next_value[1])],
+                ease: s.ease_coefficients(),
                 shape: shape as u32,
+                solve: if s.linear_time() { 0 } else { shape as u32 },
             });
         }
-        self.keys.push(KeyPoint { time: f32::INFINITY, inverse_gap: 0.0, value: last.value, shape: 0 });
+        self.keys.push(KeyPoint {
+            time: f32::INFINITY,
+            inverse_gap: 0.0,
+            value: last.value,
+            delta: [0.0; 2],
+            ease: [0.0; 3],
+            shape: 0,
+            solve: 0,
+        });
         self.channels.push(Channel { bone, property, first, last: self.keys.len() - 2 });
     }
 
     /// Orders the channels and builds the grid, once every channel is in.
     pub fn finish(&mut self) {
         self.channels.sort_by_key(|c| (c.property, c.bone));
+        for (i, p) in Property::ALL.iter().enumerate() {
+            self.starts[i + 1] = self.channels.partition_point(|c| c.property <= *p);
+        }
+        self.words = self.channels.iter().map(|c| c.bone / 64 + 1).max().unwrap_or(0);
+        self.keyed = vec![0; 4 * self.words];
+        for c in &self.channels {
+            self.keyed[c.property as usize * self.words + c.bone / 64] |= 1 << (c.bone % 64);
+        }
         let span = self.last_time();
         let n = self.channels.len();
         let keys = self.channels.iter().map(|c| c.last + 1 - c.first).sum::<usize>();
@@ -158,11 +225,21 @@ impl BoneChannels {
 
     /// Channels of each property, in [`Property::ALL`] order, as index ranges.
     pub fn groups(&self) -> [(Property, Range<usize>); 4] {
-        Property::ALL.map(|p| {
-            let start = self.channels.partition_point(|c| c.property < p);
-            let end = self.channels.partition_point(|c| c.property <= p);
-            (p, start..end)
-        })
+        Property::ALL.map(|p| (p, self.group(p)))
+    }
+
+    /// The index range of one property's channels.
+    #[inline]
+    pub fn group(&self, property: Property) -> Range<usize> {
+        let i = property as usize;
+        self.starts[i]..self.starts[i + 1]
+    }
+
+    /// Whether a channel keys `property` of `bone`.
+    #[inline]
+    pub fn keys_bone(&self, property: Property, bone: usize) -> bool {
+        let word = self.keyed.get(property as usize * self.words + bone / 64).copied().unwrap_or(0);
+        (bone / 64 < self.words) & (word >> (bone % 64) & 1 == 1)
     }
 
     /// The keys of a channel in time order: time, value and the shape of its curve.
@@ -175,9 +252,9 @@ impl BoneChannels {
         self.channels.iter().map(|c| self.keys[c.last].time).fold(0.0, f32::max)
     }
 
-    /// Locates `time` in the grid, for sampling channels with [`BoneChannels::segment`].
+    /// Locates `time` in the grid, for sampling channels.
     #[inline]
-    pub fn at(&self, time: f32) -> At<'_> {
+    fn at(&self, time: f32) -> At<'_> {
         // NaN samples the start; infinities are kept below the sentinels.
         let time = if time.is_nan() { 0.0 } else { time.clamp(f32::MIN, f32::MAX) };
         let n = self.channels.len();
@@ -185,24 +262,173 @@ impl BoneChannels {
         At { time, row: self.grid.get(cell * n..(cell + 1) * n).unwrap_or(&[]) }
     }
 
-    /// Channel `index`'s keys around the time of `at`: before the first key the first
-    /// holds, after the last the last holds (its sentinel is at +infinity), in between the
-    /// first key's curve eases the fraction.
-    #[inline]
-    pub fn segment(&self, at: &At<'_>, index: usize) -> Segment {
-        let time = at.time;
-        let mut k = at.row[index] as usize;
+    /// Samples the channels of the bones marked in `bones` (all: `None`) at `time` into
+    /// `samples`: before a channel's first key the first holds, after its last the last
+    /// holds (its sentinel is at +infinity), in between the first key's curve eases the
+    /// way to the next, exactly as `a + (b − a) · ease(x)` (angles along the shorter arc).
+    pub fn sample_into(&self, time: f32, bones: Option<&[bool]>, samples: &mut Samples) {
+        let n = self.channels.len();
+        samples.reserve(n);
+        let Samples { values, selected, count, solve, slow } = samples;
+        match bones {
+            None => {
+                *count = None;
+                self.sample(time, 0..n, values, solve, slow);
+            }
+            Some(mask) => {
+                // The channels in the mask, without a branch per channel.
+                let mut kept = 0;
+                for (i, c) in self.channels.iter().enumerate() {
+                    selected[kept] = i as u32;
+                    kept += usize::from(mask.get(c.bone).copied().unwrap_or(false));
+                }
+                *count = Some(kept);
+                self.sample(time, selected[..kept].iter().map(|&i| i as usize), values, solve, slow);
+            }
+        }
+    }
+
+    /// In passes, so that no branch depends on the kind of curve: every channel as if its
+    /// curve parameter were the time fraction, then the Bézier keys among them with two
+    /// Newton steps, then the few whose curve needs a careful solve.
+    fn sample(
+        &self,
+        time: f32,
+        selection: impl Iterator<Item = usize>,
+        values: &mut [[f32; 2]],
+        solve: &mut [Pending],
+        slow: &mut [Pending],
+    ) {
+        let at = self.at(time);
+        let mut pending = 0;
+        for index in selection {
+            let Some(&first) = at.row.get(index) else {
+                continue;
+            };
+            let (k, x) = self.locate(at.time, first as usize);
+            // SAFETY: `locate` returns an index into `keys`; `index` is below the row's
+            // length, the channel count, for which `values` has room (`Samples::reserve`).
+            let (key, value) = unsafe { (self.keys.get_unchecked(k), values.get_unchecked_mut(index)) };
+            *value = key.at(x);
+            solve[pending] = Pending { index: index as u32, key: k as u32, x };
+            pending += usize::from(key.solve != 0);
+        }
+        let mut careful = 0;
+        for chunk in solve[..pending].chunks(4) {
+            // Four at a time in SIMD lanes (a short last chunk repeats its first entry).
+            let p: [Pending; 4] = std::array::from_fn(|l| chunk.get(l).copied().unwrap_or(chunk[0]));
+            // SAFETY: the first pass wrote these entries from valid key indices, and a
+            // key's `solve` indexes `shapes` (see `push`).
+            let keys = p.map(|p| unsafe { self.keys.get_unchecked(p.key as usize) });
+            let shapes = keys.map(|k| unsafe { self.shapes.get_unchecked(k.solve as usize) });
+            let s = Shape::refine4(shapes, F4::new(p.map(|p| p.x))).to_array();
+            for (l, p) in chunk.iter().enumerate() {
+                // SAFETY: the first pass wrote `index` from a valid channel index.
+                *unsafe { values.get_unchecked_mut(p.index as usize) } = keys[l].at(s[l]);
+                slow[careful] = *p;
+                careful += usize::from(!shapes[l].steady());
+            }
+        }
+        for p in &slow[..careful] {
+            let key = &self.keys[p.key as usize];
+            let shape = &self.shapes[key.solve as usize];
+            values[p.index as usize] = key.at(shape.solve(p.x, shape.guess(p.x)));
+        }
+    }
+
+    /// The key at or before `time` from a grid entry `k` of a channel, and the clamped
+    /// time fraction to the next key.
+    #[inline(always)]
+    fn locate(&self, time: f32, mut k: usize) -> (usize, f32) {
+        // SAFETY: a grid entry indexes a key that has its channel's sentinel (at
+        // +infinity, above any time `at` gives) at or after the next index, and the search
+        // stops before the sentinel: `k` and `k + 1` stay inside `keys`.
+        let time_after = |k: usize| unsafe { self.keys.get_unchecked(k + 1).time };
         if self.one_step {
-            k += usize::from(self.keys[k + 1].time <= time);
+            k += usize::from(time_after(k) <= time);
         } else {
-            while self.keys[k + 1].time <= time {
+            while time_after(k) <= time {
                 k += 1;
             }
         }
-        let (key, next) = (&self.keys[k], &self.keys[k + 1]);
+        // SAFETY: as above.
+        let key = unsafe { self.keys.get_unchecked(k) };
         // Before the first key the fraction is negative: clamped, the first key holds.
-        let x = ((time - key.time) * key.inverse_gap).clamp(0.0, 1.0);
-        Segment { a: key.value, b: next.value, x: self.shapes[key.shape as usize].at(x) }
+        (k, ((time - key.time) * key.inverse_gap).clamp(0.0, 1.0))
+    }
+}
+
+impl KeyPoint {
+    /// The value at curve parameter `s` of the segment to the next key.
+    #[inline(always)]
+    fn at(&self, s: f32) -> [f32; 2] {
+        let [a, b, c] = self.ease;
+        let e = ((a * s + b) * s + c) * s;
+        [self.value[0] + self.delta[0] * e, self.value[1] + self.delta[1] * e]
+    }
+}
+
+/// Channel values sampled at one time (by channel index) and the work that sampling
+/// defers: buffers a caller keeps, one per animation it samples at once, so that sampling
+/// allocates only while they grow to the largest animation.
+#[derive(Debug, Clone, Default)]
+pub struct Samples {
+    values: Vec<[f32; 2]>,
+    /// The channels sampled last, in channel order: all (`count` is `None`), or the first
+    /// `count` of these.
+    selected: Vec<u32>,
+    count: Option<usize>,
+    /// Channels whose key's curve needs its parameter solved for…
+    solve: Vec<Pending>,
+    /// …and of those, the ones that need care.
+    slow: Vec<Pending>,
+}
+
+/// A channel left for a later pass: its index, its key and the time fraction.
+#[derive(Debug, Clone, Copy, Default)]
+struct Pending {
+    index: u32,
+    key: u32,
+    x: f32,
+}
+
+impl Samples {
+    /// Room for sampling `channels` channels.
+    pub fn reserve(&mut self, channels: usize) {
+        if self.values.len() < channels {
+            self.values.resize(channels, [0.0; 2]);
+            // Every pass writes one entry past the last it keeps.
+            for list in [&mut self.solve, &mut self.slow] {
+                list.resize(channels + 1, Pending::default());
+            }
+            self.selected.resize(channels + 1, 0);
+        }
+    }
+
+    /// Hands each channel of `property` that was sampled last (from `channels`, which
+    /// must be what was sampled) to `f`: its bone and its value.
+    #[inline(always)]
+    pub fn each(&self, channels: &BoneChannels, property: Property, mut f: impl FnMut(usize, [f32; 2])) {
+        let range = channels.group(property);
+        match self.count {
+            None => {
+                let values = self.values.get(range.clone()).unwrap_or(&[]);
+                for (c, v) in channels.channels[range].iter().zip(values) {
+                    f(c.bone, *v);
+                }
+            }
+            Some(count) => {
+                // The selection ascends: the property's channels are one run of it.
+                let selected = &self.selected[..count];
+                let lo = selected.partition_point(|&i| (i as usize) < range.start);
+                let hi = selected.partition_point(|&i| (i as usize) < range.end);
+                for &i in &selected[lo..hi] {
+                    if let (Some(c), Some(v)) = (channels.channels.get(i as usize), self.values.get(i as usize)) {
+                        f(c.bone, *v);
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -223,6 +449,12 @@ mod tests {
         }
         c.finish();
         c
+    }
+
+    fn sample(c: &BoneChannels, time: f32, index: usize) -> [f32; 2] {
+        let mut samples = Samples::default();
+        c.sample_into(time, None, &mut samples);
+        samples.values[index]
     }
 
     /// The segment by a plain search over the keys, to check the grid against.
@@ -249,8 +481,7 @@ mod tests {
             let index = c.channels.iter().position(|ch| ch.bone == 0).unwrap();
             let probes = probes.into_iter().chain(keys.iter().map(|k| k.0));
             for t in probes {
-                let s = c.segment(&c.at(t), index);
-                let value = s.a[0] + (s.b[0] - s.a[0]) * s.x;
+                let [value, _] = sample(&c, t, index);
                 prop_assert!((value - reference(&keys, t)).abs() < 1e-3, "at {}: {} vs {}", t, value, reference(&keys, t));
             }
         }
@@ -261,18 +492,43 @@ mod tests {
         let c = channels(&[(1.0, 10.0), (2.0, 20.0), (2.0, 50.0), (3.0, 30.0)], 0);
         let ch = &c.channels[0];
         assert_eq!(c.keys(ch).count(), 4);
-        assert_eq!(c.segment(&c.at(0.0), 0).a, [10.0, -10.0]);
-        assert_eq!(c.segment(&c.at(9.0), 0).a, [30.0, -30.0]);
-        assert_eq!(c.segment(&c.at(2.0), 0).a, [50.0, -50.0], "the later of two keys at one time wins");
-        assert_eq!(c.segment(&c.at(1.5), 0), Segment { a: [10.0, -10.0], b: [20.0, -20.0], x: 0.5 });
+        assert_eq!(sample(&c, 0.0, 0), [10.0, -10.0]);
+        assert_eq!(sample(&c, 9.0, 0), [30.0, -30.0]);
+        assert_eq!(sample(&c, 2.0, 0), [50.0, -50.0], "the later of two keys at one time wins");
+        assert_eq!(sample(&c, 1.5, 0), [15.0, -15.0]);
         assert_eq!(c.last_time(), 3.0);
+    }
+
+    #[test]
+    fn angles_take_the_shorter_arc_and_curves_ease() {
+        let key = |time, value, curve| Key { time, value: [value, 0.0], curve };
+        let mut c = BoneChannels::default();
+        c.push(3, Property::Rotate, &[key(0.0, 170.0, Curve::Linear), key(1.0, -170.0, Curve::Linear)]);
+        c.push(
+            2,
+            Property::Translate,
+            &[key(0.0, 0.0, Curve::bezier(0.1, 0.0, 0.9, 1.0)), key(1.0, 10.0, Curve::Linear)],
+        );
+        c.finish();
+        let (rotate, translate) = (c.group(Property::Rotate).start, c.group(Property::Translate).start);
+        assert!((sample(&c, 0.25, rotate)[0] - 175.0).abs() < 1e-4);
+        for x in [0.0, 0.01, 0.3, 0.7, 0.99] {
+            let eased = Curve::bezier(0.1, 0.0, 0.9, 1.0).ease(x) * 10.0;
+            assert_eq!(sample(&c, x, translate)[0], eased, "at {x}");
+        }
+        assert!(c.keys_bone(Property::Rotate, 3) && c.keys_bone(Property::Translate, 2));
+        assert!(
+            !c.keys_bone(Property::Rotate, 2)
+                && !c.keys_bone(Property::Scale, 3)
+                && !c.keys_bone(Property::Rotate, 200)
+        );
     }
 
     #[test]
     fn a_single_key_holds_everywhere() {
         let c = channels(&[(0.5, 7.0)], 0);
         for t in [0.0, 0.5, 3.0] {
-            assert_eq!(c.segment(&c.at(t), 0).a, [7.0, -7.0]);
+            assert_eq!(sample(&c, t, 0), [7.0, -7.0]);
         }
     }
 }

@@ -13,9 +13,10 @@ mod document;
 mod error;
 pub mod file;
 mod image_asset;
+pub mod lanes;
 mod validate;
 
-pub use channels::{BoneChannels, Channel, Property, Segment};
+pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};
 pub use constraints::{IkConstraint, Step};
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
 pub use curve::{Bezier, Curve, Shape};

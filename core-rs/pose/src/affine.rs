@@ -18,7 +18,8 @@ pub struct Affine {
 /// get clean matrices), cheaper than the library call, and the same on every platform, so
 /// native and wasm poses agree.
 pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
-    let quarters = gelenk_anim::sample::round(degrees / 90.0);
+    let t = degrees / 90.0;
+    let quarters = gelenk_model::round(t);
     let x = (degrees - 90.0 * quarters).to_radians();
     let x2 = x * x;
     let sin = x * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0))));
@@ -26,7 +27,9 @@ pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
     // Quarter turns by selects, not a jump (the quadrant of animated angles is
     // unpredictable): odd quarters swap (sin, cos) → (cos, −sin), the second half-turn
     // negates both.
-    let q = (quarters as i64).rem_euclid(4);
+    // Whole quarter turns mod 4 (two's complement keeps it for negative turns); from 1e9 up
+    // (and for NaN) the quotient is a multiple of 64 (or meaningless): 0. As `fk.rs`'s lanes.
+    let q = if t.abs() < 1e9 { quarters as i32 & 3 } else { 0 };
     let (s, c) = if q & 1 == 1 { (cos, -sin) } else { (sin, cos) };
     let sign = if q & 2 == 2 { -1.0 } else { 1.0 };
     (s * sign, c * sign)
@@ -57,7 +60,8 @@ impl Affine {
     }
 
     pub fn is_finite(&self) -> bool {
-        [self.a, self.b, self.c, self.d, self.x, self.y].iter().all(|v| v.is_finite())
+        // Without a branch per number: all are finite in practice.
+        [self.a, self.b, self.c, self.d, self.x, self.y].iter().fold(true, |all, v| all & v.is_finite())
     }
 
     pub fn apply(&self, px: f32, py: f32) -> (f32, f32) {

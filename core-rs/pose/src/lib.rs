@@ -5,6 +5,7 @@
 
 mod affine;
 mod cloth;
+mod fk;
 mod geometry;
 mod ik;
 mod query;
@@ -26,6 +27,8 @@ pub const WORLD_STRIDE: usize = 6;
 pub struct Instance {
     mixer: Mixer,
     local: LocalPose,
+    /// The local pose's matrices, computed before the bones update (see `fk.rs`).
+    matrices: Vec<fk::Matrix>,
     world: Vec<Affine>,
     skin: Option<usize>,
     /// Per IK constraint, a world point that replaces its target bone (set at runtime).
@@ -43,6 +46,7 @@ impl Instance {
         let mut instance = Self {
             mixer: Mixer::new(doc),
             local: LocalPose::setup(doc),
+            matrices: vec![[0.0; 4]; doc.bones.len()],
             world: vec![Affine::IDENTITY; doc.bones.len()],
             skin: None,
             ik_targets: vec![None; doc.ik.len()],
@@ -128,9 +132,10 @@ impl Instance {
     /// constraints between them (they turn their chain's local pose before it updates).
     pub fn update(&mut self, doc: &Document) {
         self.mixer.apply(doc, &mut self.local);
+        fk::local_matrices(&self.local.bones, &mut self.matrices);
         for step in &doc.steps {
             match *step {
-                Step::Bone(i) => self.update_bone(doc, i),
+                Step::Bone(i) => fk::update_bone(&doc.bones, i, &self.local.bones, &self.matrices, &mut self.world),
                 Step::Ik(c) => {
                     let Some(constraint) = doc.ik.get(c) else { continue };
                     let target = self
@@ -146,6 +151,12 @@ impl Instance {
                     state.mix = state.mix.clamp(0.0, 1.0);
                     if let Some(target) = target {
                         ik::solve(constraint, target, state, &doc.bones, &mut self.local.bones, &self.world);
+                        // The chain's local transforms turned: their matrices follow.
+                        for &b in &constraint.bones {
+                            if let (Some(m), Some(local)) = (self.matrices.get_mut(b), self.local.bones.get(b)) {
+                                *m = fk::local_matrix(local);
+                            }
+                        }
                     }
                 }
             }
@@ -172,28 +183,6 @@ impl Instance {
         }
     }
 
-    /// The world point IK constraint `constraint` aims at instead of its target bone, when
-    /// one is set (for the editor's overlay).
-    pub fn ik_target(&self, constraint: usize) -> Option<[f32; 2]> {
-        self.ik_targets.get(constraint).copied().flatten()
-    }
-
-    fn update_bone(&mut self, doc: &Document, i: usize) {
-        let (Some(bone), Some(local)) = (doc.bones.get(i), self.local.bones.get(i)) else {
-            return;
-        };
-        let w = match bone.parent.and_then(|p| self.world.get(p)) {
-            Some(parent) => child_world(parent, local, bone.inherit),
-            None => Affine::from_local(local),
-        };
-        // Validated numbers keep every pose finite in practice; a pathological chain
-        // (many huge scales) would overflow, and then the bone collapses instead of
-        // spreading NaN to the renderer and to callers.
-        if let Some(out) = self.world.get_mut(i) {
-            *out = if w.is_finite() { w } else { bytemuck::Zeroable::zeroed() };
-        }
-    }
-
     /// Aims IK constraint `constraint` at a world point instead of its target bone (`None`
     /// goes back to the bone). False for an unknown constraint.
     pub fn set_ik_target(&mut self, constraint: usize, target: Option<[f32; 2]>) -> bool {
@@ -204,6 +193,12 @@ impl Instance {
             }
             None => false,
         }
+    }
+
+    /// The world point IK constraint `constraint` aims at instead of its target bone, when
+    /// one is set (for the editor's overlay).
+    pub fn ik_target(&self, constraint: usize) -> Option<[f32; 2]> {
+        self.ik_targets.get(constraint).copied().flatten()
     }
 
     pub fn world(&self, bone: usize) -> Option<&Affine> {

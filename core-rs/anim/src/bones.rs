@@ -1,0 +1,153 @@
+//! Bone channels into a pose: one animation's keyed values (in a mask), or a crossfade
+//! between two animations in one pass over their channels. The crossfade gives exactly
+//! what posing both and then mixing every bone gives (`LocalPose::mix_towards`), but
+//! touches only keyed fields: a field keyed by neither animation mixes the pose below
+//! with itself, which leaves it unchanged.
+
+use crate::sample::{lerp, lerp_angle};
+use gelenk_model::{Bone, BoneChannels, Property, Samples, Transform};
+
+/// An animation's bone channels and their values sampled at one time (in a mask).
+pub(crate) type Sampled<'a> = (&'a BoneChannels, &'a Samples);
+
+/// How one property's channel values sit in a bone's transform (`N` components).
+trait Field<const N: usize> {
+    const PROPERTY: Property;
+    fn get(t: &Transform) -> [f32; N];
+    fn set(t: &mut Transform, v: [f32; N]);
+    /// The pose's value from the setup value and a channel's value.
+    fn absolute(setup: &Transform, keyed: [f32; N]) -> [f32; N];
+    /// One component from `a` towards `b` by `x`, as `lerp_transform` mixes it.
+    fn mix(a: f32, b: f32, x: f32) -> f32;
+}
+
+struct Rotate;
+struct Translate;
+struct Scale;
+struct Shear;
+
+impl Field<1> for Rotate {
+    const PROPERTY: Property = Property::Rotate;
+    fn get(t: &Transform) -> [f32; 1] {
+        [t.rotation]
+    }
+    fn set(t: &mut Transform, [r]: [f32; 1]) {
+        t.rotation = r;
+    }
+    fn absolute(setup: &Transform, [r]: [f32; 1]) -> [f32; 1] {
+        [setup.rotation + r]
+    }
+    fn mix(a: f32, b: f32, x: f32) -> f32 {
+        lerp_angle(a, b, x)
+    }
+}
+
+impl Field<2> for Translate {
+    const PROPERTY: Property = Property::Translate;
+    fn get(t: &Transform) -> [f32; 2] {
+        [t.x, t.y]
+    }
+    fn set(t: &mut Transform, [x, y]: [f32; 2]) {
+        (t.x, t.y) = (x, y);
+    }
+    fn absolute(setup: &Transform, [x, y]: [f32; 2]) -> [f32; 2] {
+        [setup.x + x, setup.y + y]
+    }
+    fn mix(a: f32, b: f32, x: f32) -> f32 {
+        lerp(a, b, x)
+    }
+}
+
+impl Field<2> for Scale {
+    const PROPERTY: Property = Property::Scale;
+    fn get(t: &Transform) -> [f32; 2] {
+        [t.scale_x, t.scale_y]
+    }
+    fn set(t: &mut Transform, [x, y]: [f32; 2]) {
+        (t.scale_x, t.scale_y) = (x, y);
+    }
+    fn absolute(setup: &Transform, [x, y]: [f32; 2]) -> [f32; 2] {
+        [setup.scale_x * x, setup.scale_y * y]
+    }
+    fn mix(a: f32, b: f32, x: f32) -> f32 {
+        lerp(a, b, x)
+    }
+}
+
+impl Field<2> for Shear {
+    const PROPERTY: Property = Property::Shear;
+    fn get(t: &Transform) -> [f32; 2] {
+        [t.shear_x, t.shear_y]
+    }
+    fn set(t: &mut Transform, [x, y]: [f32; 2]) {
+        (t.shear_x, t.shear_y) = (x, y);
+    }
+    fn absolute(setup: &Transform, [x, y]: [f32; 2]) -> [f32; 2] {
+        [setup.shear_x + x, setup.shear_y + y]
+    }
+    fn mix(a: f32, b: f32, x: f32) -> f32 {
+        lerp_angle(a, b, x)
+    }
+}
+
+/// Sets the keyed fields of the sampled bones to the animation's values.
+pub(crate) fn apply(animation: Sampled<'_>, setup: &[Bone], pose: &mut [Transform]) {
+    apply_field::<1, Rotate>(animation, setup, pose);
+    apply_field::<2, Translate>(animation, setup, pose);
+    apply_field::<2, Scale>(animation, setup, pose);
+    apply_field::<2, Shear>(animation, setup, pose);
+}
+
+/// A channel's value as `N` components.
+fn first<const N: usize>(v: [f32; 2]) -> [f32; N] {
+    std::array::from_fn(|k| v[k])
+}
+
+fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, setup: &[Bone], pose: &mut [Transform]) {
+    samples.each(channels, F::PROPERTY, |i, value| {
+        if let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) {
+            F::set(bone, F::absolute(&s.setup, first(value)));
+        }
+    });
+}
+
+/// Crossfades the sampled bones from `from` to `current` by `m` (0: `from`, 1:
+/// `current`), each over the pose below it (what `pose` holds). Both must be sampled
+/// with the same mask.
+pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, setup: &[Bone], pose: &mut [Transform]) {
+    crossfade_field::<1, Rotate>(from, current, m, setup, pose);
+    crossfade_field::<2, Translate>(from, current, m, setup, pose);
+    crossfade_field::<2, Scale>(from, current, m, setup, pose);
+    crossfade_field::<2, Shear>(from, current, m, setup, pose);
+}
+
+fn crossfade_field<const N: usize, F: Field<N>>(
+    from: Sampled<'_>,
+    current: Sampled<'_>,
+    m: f32,
+    setup: &[Bone],
+    pose: &mut [Transform],
+) {
+    // The old animation's values; where the new one does not key the field, the mix
+    // towards the pose below is final.
+    from.1.each(from.0, F::PROPERTY, |i, value| {
+        let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) else {
+            return;
+        };
+        let value = F::absolute(&s.setup, first(value));
+        let below = F::get(bone);
+        let towards_below: [f32; N] = std::array::from_fn(|k| F::mix(value[k], below[k], m));
+        // A select, not a jump: which fields both animations key follows no pattern.
+        let keyed = current.0.keys_bone(F::PROPERTY, i);
+        F::set(bone, std::array::from_fn(|k| if keyed { value[k] } else { towards_below[k] }));
+    });
+    // The new animation's values, mixed with the old one's (or the pose below).
+    current.1.each(current.0, F::PROPERTY, |i, value| {
+        let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) else {
+            return;
+        };
+        let value = F::absolute(&s.setup, first(value));
+        let old = F::get(bone);
+        F::set(bone, std::array::from_fn(|k| F::mix(old[k], value[k], m)));
+    });
+}
