@@ -29,7 +29,6 @@
 
 mod def;
 mod error;
-mod lanes;
 mod state;
 pub mod workload;
 

@@ -1,8 +1,8 @@
 //! One instance's particles ([`ClothState`]) and the fixed-step simulation ([`step`]).
 
 use crate::def::{Solve, Tether};
-use crate::lanes::F4;
 use crate::{ClothDef, ClothError, MAX_COORD};
+use gelenk_lanes::F4;
 
 /// Smallest and largest skeleton scale magnitude [`step`] accepts (others are clamped).
 pub const SCALE_RANGE: (f32, f32) = (1.0e-3, 1.0e3);
@@ -311,12 +311,12 @@ fn relax_quad(positions: &mut [[f32; 2]], quad: &[Solve], scale: f32) {
     let (dx, dy) = (bx.sub(ax), by.sub(ay));
     let length_squared = dx.mul(dx).add(dy.mul(dy));
     let min = F4::splat(MIN_LENGTH_SQUARED);
-    let length = length_squared.select_gt(min, length_squared, min).sqrt();
+    let length = min.or_where(min.lt(length_squared), length_squared).sqrt();
     let error = length.sub(lanes(&|s| s.rest).mul(F4::splat(scale)));
     let (mid, half) = (lanes(&|s| s.mid), lanes(&|s| s.half));
     let zero = F4::splat(0.0);
-    let stiffness = error.select_gt(zero, mid.add(half), mid.sub(half));
-    let k = length_squared.select_gt(min, stiffness.mul(error).div(length), zero);
+    let stiffness = mid.sub(half).or_where(zero.lt(error), mid.add(half));
+    let k = zero.or_where(min.lt(length_squared), stiffness.mul(error).div(length));
     let share = lanes(&|s| s.share);
     let (ka, kb) = (k.mul(share), k.sub(k.mul(share)));
     let (ax, ay, bx, by) = (ax.add(dx.mul(ka)), ay.add(dy.mul(ka)), bx.sub(dx.mul(kb)), by.sub(dy.mul(kb)));

@@ -6,8 +6,8 @@
 //! before the cell: sampling all channels at one time finds the cell once, and each
 //! channel's segment then in one branch-free step.
 
-use crate::lanes::F4;
 use crate::{Curve, Key, Shape};
+use gelenk_lanes::F4;
 use std::ops::Range;
 
 /// What a channel's values drive on its bone.

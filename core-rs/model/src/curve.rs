@@ -1,4 +1,4 @@
-use crate::lanes::F4;
+use gelenk_lanes::F4;
 
 /// How a value moves from one key to the next.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

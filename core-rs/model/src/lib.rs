@@ -13,7 +13,6 @@ mod document;
 mod error;
 pub mod file;
 mod image_asset;
-pub mod lanes;
 mod validate;
 
 pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};

@@ -3,7 +3,7 @@
 //! then each bone composed with its parent in update order.
 
 use crate::{child_world, Affine};
-use gelenk_model::lanes::F4;
+use gelenk_lanes::F4;
 use gelenk_model::{Bone, Inherit, Transform};
 
 /// A local transform's rotation, shear and scale as a matrix: `[a, b, c, d]` of

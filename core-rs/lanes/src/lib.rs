@@ -1,9 +1,10 @@
 //! Four `f32` lanes in one SIMD register: SSE2 on x86-64 (always present there), `simd128`
-//! in wasm when the build enables it, plain arrays elsewhere. Only what sampling Bézier
-//! keys (`channels.rs`) and the local matrices of forward kinematics (`gelenk-pose`) need.
-//! Every lane computes exactly what the scalar code computes (IEEE add, sub, mul and div
-//! are correctly rounded, the conversions truncate, selects stand in for comparisons), so
-//! results do not depend on the backend.
+//! in wasm when the build enables it, plain arrays elsewhere. Only what its users need:
+//! sampling Bézier keys (`gelenk-model`), the local matrices of forward kinematics
+//! (`gelenk-pose`) and the cloth's link solver (`gelenk-cloth`). Every lane computes exactly
+//! what the scalar code computes (IEEE add, sub, mul, div and sqrt are correctly rounded,
+//! the conversions truncate, selects stand in for comparisons), so results do not depend on
+//! the backend.
 
 // Named methods rather than operator traits, so that a chain reads in evaluation order
 // (`x.mul(y).add(z)`), which is the order the scalar code it must match rounds in.
@@ -59,6 +60,10 @@ mod backend {
         #[inline(always)]
         pub fn div(self, o: Self) -> Self {
             Self(unsafe { _mm_div_ps(self.0, o.0) })
+        }
+        #[inline(always)]
+        pub fn sqrt(self) -> Self {
+            Self(unsafe { _mm_sqrt_ps(self.0) })
         }
         /// The sign bits of `self`, the other bits of `magnitude`.
         #[inline(always)]
@@ -170,6 +175,10 @@ mod backend {
             Self(f32x4_div(self.0, o.0))
         }
         #[inline(always)]
+        pub fn sqrt(self) -> Self {
+            Self(f32x4_sqrt(self.0))
+        }
+        #[inline(always)]
         pub fn sign_onto(self, magnitude: Self) -> Self {
             Self(v128_bitselect(self.0, magnitude.0, f32x4_splat(-0.0)))
         }
@@ -262,6 +271,10 @@ mod backend {
         #[inline(always)]
         pub fn div(self, o: Self) -> Self {
             self.zip(o, |a, b| a / b)
+        }
+        #[inline(always)]
+        pub fn sqrt(self) -> Self {
+            Self(self.0.map(f32::sqrt))
         }
         #[inline(always)]
         pub fn sign_onto(self, magnitude: Self) -> Self {
