@@ -15,14 +15,30 @@ interface EditState {
   readonly editor: {
     readonly version: number;
     toJson(): string;
+    toGelenk(): Uint8Array;
     history(): { labels: string[]; position: number; open?: string };
-    bones(): { id: number; index: number; name: string; rotation: number }[];
+    bones(): { id: number; index: number; name: string; rotation: number; length: number; parent?: number }[];
+    images(): { id: number; name: string }[];
+    slots(): { id: number; name: string; bone?: number; attachment?: string }[];
   };
+}
+
+/** What tests read of the viewport's camera (`Camera` in camera.ts). */
+interface CameraState {
+  readonly zoom: number;
+  readonly center: [number, number];
+  readonly isFitted: boolean;
 }
 
 declare global {
   interface Window {
     /** The running editor, for debugging from the console and for end-to-end tests. */
-    gelenk?: { player: Player; view: OverlayState; session: EditState; autosave: { readonly savedVersion: number } };
+    gelenk?: {
+      player: Player;
+      view: OverlayState;
+      session: EditState;
+      autosave: { readonly savedVersion: number };
+      camera: CameraState;
+    };
   }
 }

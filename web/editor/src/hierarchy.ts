@@ -1,10 +1,14 @@
 // The hierarchy panel: bones nested under their parents, each bone's slots under it.
-// Click selects (Shift adds), double-click or F2 renames in place, the caret folds a
-// branch. Names are always set as text, never parsed as HTML.
+// Click selects (Shift adds), double-click or F2 renames in place, dragging a bone onto
+// another makes it that bone's child (keeping where it is), the caret folds a branch.
+// Names are always set as text, never parsed as HTML.
 import type { EditorBone, EditorSlot } from "@gelenk/core";
 import { el } from "./dom.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
+
+/** The drag payload of a bone row: the bone's id. */
+const BONE_TYPE = "application/x-gelenk-bone";
 
 export function createHierarchy(root: HTMLElement, session: EditSession, view: OverlayView): void {
   const tree = el("ul", { class: "tree", role: "tree", "aria-label": "Bones and slots", id: "hierarchy-tree" });
@@ -14,6 +18,11 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
   let renaming = false;
 
   const rows = new Map<number, HTMLElement>();
+  /** The bone being dragged onto a new parent (dragover cannot read the drag's data). */
+  let dragged: number | undefined;
+  const clearDropMark = () => {
+    for (const r of tree.querySelectorAll(".drop-into")) r.classList.remove("drop-into");
+  };
   const build = () => {
     const bones = session.bones();
     const slots = session.editor.slots();
@@ -66,6 +75,33 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         name,
       );
       row.addEventListener("click", (event) => session.selectBone(bone.id, event.shiftKey));
+      row.draggable = true;
+      row.addEventListener("dragstart", (event) => {
+        dragged = bone.id;
+        event.dataTransfer?.setData(BONE_TYPE, String(bone.id));
+        if (event.dataTransfer) event.dataTransfer.effectAllowed = "move";
+      });
+      row.addEventListener("dragend", () => {
+        dragged = undefined;
+        clearDropMark();
+      });
+      row.addEventListener("dragover", (event) => {
+        if (dragged === undefined || dragged === bone.id || dragged === bone.parent) return;
+        event.preventDefault();
+        if (event.dataTransfer) event.dataTransfer.dropEffect = "move";
+        clearDropMark();
+        row.classList.add("drop-into");
+      });
+      row.addEventListener("dragleave", () => row.classList.remove("drop-into"));
+      row.addEventListener("drop", (event) => {
+        const moving = dragged;
+        dragged = undefined;
+        clearDropMark();
+        if (moving === undefined || moving === bone.id) return;
+        event.preventDefault();
+        // Refused moves (into its own descendant) say why in the status bar.
+        session.run((e) => e.reparent(moving, bone.id));
+      });
       row.addEventListener("dblclick", () => startRename(row, name, bone));
       row.addEventListener("keydown", (event) => {
         if (event.key === "F2") startRename(row, name, bone);
@@ -137,6 +173,8 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
     input.addEventListener("blur", () => finish(true));
     input.addEventListener("click", (event) => event.stopPropagation());
     row.classList.add("renaming");
+    // Selecting text in the field must not drag the row.
+    row.draggable = false;
   };
 
   /** Marks the selected rows (the selection lives in the overlay view). */

@@ -4,17 +4,26 @@
 // session.ts); selection, tools, panels and autosave are TypeScript session state.
 import type { CanvasRenderer, Editor } from "@gelenk/core";
 import { Player } from "@gelenk/player";
+import { createAssets, type StatusBar } from "./assets.js";
 import { Autosave } from "./autosave.js";
+import { attachBoneTool } from "./bone-tool.js";
+import { Camera } from "./camera.js";
+import { attachDeleteBone } from "./delete-bone.js";
 import { el } from "./dom.js";
+import { attachGrid } from "./grid.js";
+import { createHelp } from "./help.js";
 import { createHierarchy } from "./hierarchy.js";
 import { attachUndoKeys, createHistoryPanel, undoButtons } from "./history.js";
 import { createInspector } from "./inspector.js";
+import { attachNavigation } from "./navigate.js";
 import { createViewToolbar, OverlayView } from "./overlays.js";
 import { createPreviewPanel, modeLabel } from "./preview-panel.js";
+import { createProjectFiles, isProjectFile } from "./project-file.js";
 import { attachReachTool } from "./reach-tool.js";
 import { offerRestore } from "./restore.js";
 import { attachSelectTool } from "./select-tool.js";
 import { EditSession } from "./session.js";
+import { createToolStrip, createViewCorner } from "./tools.js";
 
 const DEMO_URL = "demo/hero.gelenk";
 
@@ -25,10 +34,13 @@ const viewport = document.getElementById("viewport") as HTMLCanvasElement;
 const previewPanel = document.getElementById("preview-panel") as HTMLElement;
 const viewToggles = document.getElementById("view-toggles") as HTMLElement;
 const editTools = document.getElementById("edit-tools") as HTMLElement;
+const fileMenu = document.getElementById("file-menu-host") as HTMLElement;
 const hierarchyPanel = document.getElementById("hierarchy-panel") as HTMLElement;
+const assetsPanel = document.getElementById("assets-panel") as HTMLElement;
 const historyPanel = document.getElementById("history-panel") as HTMLElement;
 const inspectorPanel = document.getElementById("inspector-panel") as HTMLElement;
 const stage = document.querySelector(".stage") as HTMLElement;
+const viewportBar = document.getElementById("viewport-bar") as HTMLElement;
 
 /**
  * The player's canvas renderer, which draws the overlays. The player keeps it private (it
@@ -42,13 +54,6 @@ async function fetchBytes(url: string): Promise<Uint8Array> {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`could not load ${url}: HTTP ${response.status}`);
   return new Uint8Array(await response.arrayBuffer());
-}
-
-function download(bytes: Uint8Array, name: string): void {
-  const url = URL.createObjectURL(new Blob([bytes as Uint8Array<ArrayBuffer>], { type: "application/octet-stream" }));
-  const link = el("a", { href: url, download: `${name || "project"}.gelenk` });
-  link.click();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
 async function start(): Promise<void> {
@@ -67,7 +72,9 @@ async function start(): Promise<void> {
     },
     view,
   );
-  window.gelenk = { player, view, session, autosave };
+  // The camera is the editor's (pan, zoom, Fit); it frames what the document shows now.
+  const camera = new Camera(player, () => player.project.contentBounds(), 32);
+  window.gelenk = { player, view, session, autosave, camera };
 
   const summary = () => `${player.backend} · ${session.bones().length} bones`;
   let mode = "";
@@ -75,13 +82,15 @@ async function start(): Promise<void> {
     status.classList.remove("error");
     status.textContent = session.setupMode ? `${summary()} · setup pose` : `${summary()} · preview: ${mode}`;
   };
-  let errorTimer: ReturnType<typeof setTimeout> | undefined;
-  session.onError((message) => {
-    status.textContent = message;
-    status.classList.add("error");
-    clearTimeout(errorTimer);
-    errorTimer = setTimeout(showStatus, 4000);
-  });
+  let messageTimer: ReturnType<typeof setTimeout> | undefined;
+  const message = (text: string, error: boolean) => {
+    status.textContent = text;
+    status.classList.toggle("error", error);
+    clearTimeout(messageTimer);
+    messageTimer = setTimeout(showStatus, error ? 6000 : 3000);
+  };
+  const statusBar: StatusBar = { info: (t) => message(t, false), error: (t) => message(t, true) };
+  session.onError(statusBar.error);
   preview = createPreviewPanel(previewPanel, player.character, player.project, {
     onChange: (mixer) => {
       mode = modeLabel(mixer.mode);
@@ -89,12 +98,20 @@ async function start(): Promise<void> {
     },
   });
   createViewToolbar(viewToggles, view);
+  // Navigation and the bone tool listen on the stage before the canvas's own tools.
+  const nav = attachNavigation(stage, viewport, camera, () => toggle());
+  const boneTool = attachBoneTool(stage, viewport, player, session, view, nav);
   const reach = attachReachTool(viewport, player);
   attachSelectTool(viewport, player, view, reach);
   createHierarchy(hierarchyPanel, session, view);
   createInspector(inspectorPanel, session, (update) => view.onChange(update));
   createHistoryPanel(historyPanel, session);
   attachUndoKeys(session);
+  attachDeleteBone(session);
+  const assets = createAssets(assetsPanel, viewport, player, session, view, statusBar);
+  const help = createHelp();
+  createViewCorner(viewportBar, camera, help.toggle);
+  attachGrid(viewportBar, viewport.parentElement ?? stage, player, camera);
 
   let playing = true;
   const setPlaying = (on: boolean) => {
@@ -107,12 +124,6 @@ async function start(): Promise<void> {
     if (!session.setupMode) setPlaying(!playing);
   };
   playToggle.addEventListener("click", toggle);
-  window.addEventListener("keydown", (event) => {
-    if (event.code === "Space" && event.target === document.body) {
-      event.preventDefault();
-      toggle();
-    }
-  });
 
   // Setup mode shows the rig's setup pose, still, as Spine's setup mode does.
   const setup = el("button", {
@@ -132,14 +143,45 @@ async function start(): Promise<void> {
     setup.setAttribute("aria-pressed", String(on));
     showStatus();
   });
-  const save = el("button", { type: "button", id: "save", title: "Save the project as a .gelenk file" }, "Save");
-  save.addEventListener("click", () => {
-    const out = session.editor.toGelenk();
-    const name = player.project.name;
-    download(out, name);
-    void autosave.markSaved(out, name);
+  editTools.append(...undoButtons(session), setup);
+  const files = createProjectFiles(fileMenu, {
+    session,
+    status: statusBar,
+    load: (data) => player.core.wasm.Editor.load(data),
+    create: () => new player.core.wasm.Editor("untitled"),
+    name: () => player.project.name,
+    opened: () => camera.fit(),
+    saved: (data, name) => void autosave.markSaved(data, name),
   });
-  editTools.append(...undoButtons(session), setup, save);
+  createToolStrip(viewportBar, viewport, {
+    bone: boneTool,
+    // Bones are drawn on the setup pose, with the skeleton shown.
+    onBoneTool: () => {
+      if (!session.setupMode) setup.click();
+      if (!view.isShown("bones")) {
+        view.setShown("bones", true);
+        const box = viewToggles.querySelector<HTMLInputElement>('input[data-layer="bones"]');
+        if (box) box.checked = true;
+      }
+    },
+  });
+
+  // Files dropped on the viewport: a .gelenk opens, PNGs become assets.
+  stage.addEventListener("dragover", (event) => {
+    if (!event.dataTransfer?.types.includes("Files")) return;
+    event.preventDefault();
+    stage.classList.add("drop-target");
+  });
+  stage.addEventListener("dragleave", () => stage.classList.remove("drop-target"));
+  stage.addEventListener("drop", (event) => {
+    stage.classList.remove("drop-target");
+    const dropped = [...(event.dataTransfer?.files ?? [])];
+    if (dropped.length === 0) return;
+    event.preventDefault();
+    const project = dropped.find(isProjectFile);
+    if (project) void files.open(project);
+    else void assets.importFiles(dropped);
+  });
 
   const snapshot = () => ({
     bytes: session.editor.toGelenk(),

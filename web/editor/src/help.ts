@@ -1,0 +1,85 @@
+// The help overlay (`?`): every keyboard shortcut, from the same table the tooltips use.
+import { el } from "./dom.js";
+import { REDO_KEYS, UNDO_KEYS } from "./history.js";
+import { shortcut } from "./keys.js";
+
+const mac = /Mac|iPhone|iPad/.test(navigator.platform);
+const MOD = mac ? "⌘" : "Ctrl+";
+
+/** The shortcuts, grouped; tooltips name the same keys. */
+export const SHORTCUTS: readonly { group: string; keys: readonly [string, string][] }[] = [
+  {
+    group: "Tools",
+    keys: [
+      ["V", "Select tool: click a bone to select it (Shift adds)"],
+      ["B", "Bone tool: drag from the selected bone to draw a child"],
+      ["Delete", "Delete the selected bone"],
+      ["F2", "Rename the focused bone in the hierarchy"],
+    ],
+  },
+  {
+    group: "View",
+    keys: [
+      ["Wheel", "Zoom to the pointer"],
+      ["Middle drag", "Pan"],
+      ["Space + drag", "Pan"],
+      ["F", "Fit the character in the view"],
+      ["G", "Show or hide the grid"],
+      ["Space", "Play / pause the preview"],
+    ],
+  },
+  {
+    group: "Edit",
+    keys: [
+      [UNDO_KEYS, "Undo"],
+      [REDO_KEYS, "Redo"],
+      [`${MOD}O`, "Open a .gelenk project"],
+      [`${MOD}S`, "Save the project"],
+      ["?", "Show this help"],
+    ],
+  },
+];
+
+export const OPEN_KEYS = `${MOD}O`;
+export const SAVE_KEYS = `${MOD}S`;
+
+export interface Help {
+  toggle(): void;
+}
+
+export function createHelp(): Help {
+  const close = el("button", { type: "button", class: "dialog-close", "aria-label": "Close" }, "×");
+  const title = el("h2", { class: "dialog-title" }, "Keyboard shortcuts");
+  const groups = SHORTCUTS.map(({ group, keys }) =>
+    el(
+      "section",
+      { class: "help-group" },
+      el("h3", {}, group),
+      el("dl", {}, ...keys.flatMap(([key, what]) => [el("dt", {}, el("kbd", {}, key)), el("dd", {}, what)])),
+    ),
+  );
+  const dialog = el(
+    "dialog",
+    { class: "dialog help", id: "help", "aria-labelledby": "help-title" },
+    el("div", { class: "dialog-head" }, title, close),
+    el("div", { class: "help-groups" }, ...groups),
+  );
+  title.id = "help-title";
+  document.body.append(dialog);
+  close.addEventListener("click", () => dialog.close());
+  // A click on the backdrop (outside the box) closes it too.
+  dialog.addEventListener("click", (event) => {
+    if (event.target === dialog) dialog.close();
+  });
+  const toggle = () => {
+    if (dialog.open) dialog.close();
+    else dialog.showModal();
+  };
+  window.addEventListener("keydown", (event) => {
+    if (event.key === "?" && shortcut(event)) {
+      event.preventDefault();
+      toggle();
+    }
+  });
+  return { toggle };
+}
