@@ -365,6 +365,15 @@ step(`timing draw lists (cargo run --profile ${profile} -p gelenk-export --examp
   ]);
 }
 
+// The embeddable player (issue 9): JS + wasm download of each build, and in headless
+// Chromium the time from `Player.create` to the first frame and the CPU time per frame
+// of 1, 10 and 100 players on one page (scripts/bench-player.mjs).
+step("timing the player in headless Chromium (scripts/bench-player.mjs)");
+{
+  const { playerRows } = await import("./bench-player.mjs");
+  rows.push(...(await playerRows(root)));
+}
+
 const widths = [0, 1, 2].map((c) =>
   Math.max(...rows.map((r) => r[c].length), ["benchmark", "value", "note"][c].length),
 );

@@ -33,6 +33,21 @@ impl CanvasRenderer {
         backend_name(self.target.backend()).into()
     }
 
+    /// How the canvas composites over the page: "premultiplied" (what the renderer
+    /// draws, wherever the browser offers it), "opaque" (alpha ignored) or "auto". No
+    /// browser offers straight ("postmultiplied") alpha for a WebGPU canvas.
+    #[wasm_bindgen(getter, js_name = alphaMode)]
+    pub fn alpha_mode(&self) -> String {
+        match self.target.alpha_mode() {
+            wgpu::CompositeAlphaMode::PreMultiplied => "premultiplied",
+            wgpu::CompositeAlphaMode::PostMultiplied => "postmultiplied",
+            wgpu::CompositeAlphaMode::Opaque => "opaque",
+            wgpu::CompositeAlphaMode::Inherit => "inherit",
+            wgpu::CompositeAlphaMode::Auto => "auto",
+        }
+        .into()
+    }
+
     /// Uses the project's images (uploaded once per GPU and shared by every renderer of
     /// the same project); call once per project before rendering it.
     #[wasm_bindgen(js_name = setProject)]

@@ -20,7 +20,7 @@ use gelenk_render::{Camera, DrawList, OverlayList, RenderError};
 use std::cell::{Cell, RefCell};
 use std::rc::{Rc, Weak};
 use wasm_bindgen::prelude::*;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, OffscreenCanvas};
 
 /// Counts of live GPU objects, for leak checks.
 #[derive(Default)]
@@ -205,7 +205,15 @@ impl Gpu {
     /// already holding another kind of context cannot be used.
     #[wasm_bindgen(js_name = createRenderer)]
     pub fn create_renderer(&self, canvas: HtmlCanvasElement) -> Result<crate::CanvasRenderer, JsError> {
-        CanvasTarget::new(&self.shared, canvas).map(crate::CanvasRenderer::with_target)
+        CanvasTarget::new(&self.shared, Canvas::Html(canvas)).map(crate::CanvasRenderer::with_target)
+    }
+
+    /// A renderer for an `OffscreenCanvas` (in a worker, or transferred from a page's
+    /// canvas), sized to its `width × height`. WebGPU only: the WebGL2 build copies frames
+    /// into page canvases, and needs a document.
+    #[wasm_bindgen(js_name = createOffscreenRenderer)]
+    pub fn create_offscreen_renderer(&self, canvas: OffscreenCanvas) -> Result<crate::CanvasRenderer, JsError> {
+        CanvasTarget::new(&self.shared, Canvas::Offscreen(canvas)).map(crate::CanvasRenderer::with_target)
     }
 
     /// Counts of live GPU objects: `{ renderers, surfaces, imageSets, textures,
@@ -243,28 +251,64 @@ pub(crate) struct CanvasTarget {
     _counted: Counted,
 }
 
+/// Where a renderer's frames go: a page's canvas, or an OffscreenCanvas (WebGPU only).
+pub(crate) enum Canvas {
+    Html(HtmlCanvasElement),
+    Offscreen(OffscreenCanvas),
+}
+
+impl Canvas {
+    fn size(&self) -> (u32, u32) {
+        match self {
+            Canvas::Html(c) => (c.width(), c.height()),
+            Canvas::Offscreen(c) => (c.width(), c.height()),
+        }
+    }
+
+    fn surface_target(&self) -> wgpu::SurfaceTarget<'static> {
+        match self {
+            Canvas::Html(c) => wgpu::SurfaceTarget::Canvas(c.clone()),
+            Canvas::Offscreen(c) => wgpu::SurfaceTarget::OffscreenCanvas(c.clone()),
+        }
+    }
+
+    /// The canvas's "webgpu" context, when it has one.
+    fn webgpu_context(&self) -> Option<js_sys::Object> {
+        match self {
+            Canvas::Html(c) => c.get_context("webgpu").ok().flatten(),
+            Canvas::Offscreen(c) => c.get_context("webgpu").ok().flatten(),
+        }
+    }
+}
+
 enum Output {
     /// WebGPU: the canvas's own surface on the shared device.
-    Surface { surface: PresentSurface, canvas: HtmlCanvasElement, _counted: Counted },
+    Surface { surface: PresentSurface, canvas: Canvas, _counted: Counted },
     /// WebGL2: drawn on the shared stage, then copied into the canvas.
     Copy { context: CanvasRenderingContext2d },
 }
 
 impl CanvasTarget {
-    pub(crate) fn new(shared: &Rc<Shared>, canvas: HtmlCanvasElement) -> Result<Self, JsError> {
-        let size = (canvas.width().max(1), canvas.height().max(1));
+    pub(crate) fn new(shared: &Rc<Shared>, canvas: Canvas) -> Result<Self, JsError> {
+        let size = canvas.size();
+        let size = (size.0.max(1), size.1.max(1));
         let (output, format) = match &shared.stage {
             None => {
                 let context = shared.context.borrow();
                 let surface = context
                     .instance()
-                    .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+                    .create_surface(canvas.surface_target())
                     .map_err(|e| JsError::new(&format!("could not use the canvas: {e}")))?;
                 let surface = context.configure(surface, size.0, size.1).map_err(js_error)?;
                 let format = surface.format();
                 (Output::Surface { surface, canvas, _counted: Counted::new(&shared.live, Kind::Surface) }, format)
             }
             Some(stage) => {
+                let Canvas::Html(canvas) = canvas else {
+                    return Err(JsError::new(
+                        "the WebGL2 build draws into a page's canvases only: an OffscreenCanvas needs WebGPU",
+                    ));
+                };
                 let context: CanvasRenderingContext2d =
                     canvas.get_context("2d").ok().flatten().and_then(|c| c.dyn_into().ok()).ok_or_else(|| {
                         JsError::new("could not use the canvas: it already has another kind of context")
@@ -285,6 +329,15 @@ impl CanvasTarget {
 
     pub(crate) fn backend(&self) -> wgpu::Backend {
         self.shared.context.borrow().backend()
+    }
+
+    /// How the canvas composites over the page: its surface's mode on WebGPU; on WebGL2
+    /// the frame is copied into a "2d" canvas, which composites premultiplied.
+    pub(crate) fn alpha_mode(&self) -> wgpu::CompositeAlphaMode {
+        match &self.output {
+            Output::Surface { surface, .. } => surface.alpha_mode(),
+            Output::Copy { .. } => wgpu::CompositeAlphaMode::PreMultiplied,
+        }
     }
 
     /// Draws the project's images, uploaded once per device and shared by every
@@ -365,7 +418,7 @@ impl Drop for CanvasTarget {
     /// the device (wgpu leaves that to the garbage collector on the web).
     fn drop(&mut self) {
         if let Output::Surface { canvas, .. } = &self.output {
-            if let Ok(Some(context)) = canvas.get_context("webgpu") {
+            if let Some(context) = canvas.webgpu_context() {
                 let unconfigure = js_sys::Reflect::get(&context, &"unconfigure".into());
                 if let Ok(f) = unconfigure.and_then(|f| f.dyn_into::<js_sys::Function>()) {
                     let _ = f.call0(&context);

@@ -15,13 +15,20 @@ export async function hasWebGpu(): Promise<boolean> {
 }
 
 const loaded = new Map<Flavor, Promise<Core>>();
+/** The flavor picked for calls without one: the adapter is asked once per page. */
+let picked: Promise<Flavor> | undefined;
 
 /**
  * Loads the core once per page. Without a flavor it takes WebGPU when the browser has
  * an adapter and otherwise the WebGL2 build, which is only downloaded in that case.
  */
 export function loadCore(flavor?: Flavor): Promise<Core> {
-  const pick = flavor ? Promise.resolve(flavor) : hasWebGpu().then((ok): Flavor => (ok ? "webgpu" : "webgl"));
+  let pick: Promise<Flavor>;
+  if (flavor) pick = Promise.resolve(flavor);
+  else {
+    picked ??= hasWebGpu().then((ok): Flavor => (ok ? "webgpu" : "webgl"));
+    pick = picked;
+  }
   return pick.then((f) => {
     let core = loaded.get(f);
     if (!core) {

@@ -6,6 +6,7 @@ export {
   type AddAnimationOptions,
   type DebugOverlays,
   Player,
+  type PlayerCanvas,
   type PlayerOptions,
   type ScreenRect,
   type SetAnimationOptions,

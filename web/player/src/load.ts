@@ -25,7 +25,8 @@ export function acquireProject(
     projects.set(core.flavor, byKey);
   }
   const { src, data } = source;
-  const key = data ?? new URL(src ?? "", document.baseURI).href;
+  // A worker has no document: its URLs are relative to the worker script.
+  const key = data ?? new URL(src ?? "", globalThis.document?.baseURI ?? location.href).href;
   let shared = byKey.get(key);
   if (!shared) {
     const load = async () => {

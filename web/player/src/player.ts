@@ -14,6 +14,9 @@ import { type Fit, fitView, isFit, type View } from "./fit.js";
 import { acquireProject, sizeToElement } from "./load.js";
 import { type VisibilityWatch, watchVisibility } from "./visibility.js";
 
+/** Frames `frameTime` takes its median over. */
+const FRAME_TIMES = 60;
+
 /** Which editor overlays `debug` draws over the character. */
 export interface DebugOverlays {
   bones?: boolean;
@@ -47,7 +50,22 @@ export interface PlayerOptions {
   debug?: boolean | DebugOverlays;
   /** Force a wasm build ("webgpu" or "webgl"); default: WebGPU when available. */
   flavor?: Flavor;
+  /**
+   * Default true: the canvas holds premultiplied colour, as the player draws end to end.
+   * false asks for a straight-alpha canvas, which browsers do not offer (WebGPU canvases
+   * are premultiplied or opaque): the player stays premultiplied and says so on `on("error")`.
+   */
+  premultipliedAlpha?: boolean;
+  /**
+   * Canvas pixels per CSS pixel for an OffscreenCanvas (a page's canvas follows its
+   * element and `window.devicePixelRatio`); default: `devicePixelRatio` where the scope
+   * has one, else 1. Used for `padding` and the CSS-pixel coordinates of the methods.
+   */
+  devicePixelRatio?: number;
 }
+
+/** What a player draws into: a page's canvas, or an OffscreenCanvas (WebGPU only; e.g. in a worker). */
+export type PlayerCanvas = HTMLCanvasElement | OffscreenCanvas;
 
 /** A rectangle in CSS pixels relative to the canvas's top-left corner. */
 export interface ScreenRect {
@@ -82,7 +100,7 @@ export interface AddAnimationOptions {
  * textures on the GPU. Methods never throw for names the file may lack (animations,
  * skins, bones, parameters, IK constraints): they report to `on("error")` and return false.
  */
-export class Player {
+export class Player<C extends PlayerCanvas = HTMLCanvasElement> {
   /** Frames drawn so far. */
   frames = 0;
   private lastDrawCalls = 0;
@@ -90,8 +108,9 @@ export class Player {
   private playing: boolean;
   private lastTimestamp: number | undefined;
   private frameRequest = 0;
-  private readonly resizeObserver: ResizeObserver;
-  private readonly visibility: VisibilityWatch;
+  /** Page canvases only: an OffscreenCanvas has no element to observe. */
+  private readonly resizeObserver: ResizeObserver | undefined;
+  private readonly visibility: VisibilityWatch | undefined;
   private view: View = { centerX: 0, centerY: 0, pixelsPerUnit: 1 };
   private disposed = false;
   private failed = false;
@@ -100,9 +119,11 @@ export class Player {
   private fitMode: Fit;
   private clear: [number, number, number, number];
   private playSpeed: number;
+  /** Milliseconds spent in each of the last FRAME_TIMES frame callbacks (a ring). */
+  private readonly frameTimes = new Float64Array(FRAME_TIMES);
 
   private constructor(
-    readonly canvas: HTMLCanvasElement,
+    readonly canvas: C,
     readonly core: Core,
     readonly project: Project,
     readonly character: Character,
@@ -110,7 +131,15 @@ export class Player {
     readonly gpu: Gpu,
     private readonly renderer: CanvasRenderer,
     private readonly releaseProject: () => void,
-    private readonly settings: { autoplay: boolean; speed: number; fit: Fit; padding: number; clear: Clear },
+    private readonly settings: {
+      autoplay: boolean;
+      speed: number;
+      fit: Fit;
+      padding: number;
+      clear: Clear;
+      /** An OffscreenCanvas's canvas pixels per CSS pixel. */
+      dpr: number;
+    },
     /** Name errors found while creating, reported once the caller could subscribe. */
     startErrors: Error[],
     /** The canvas the player made inside a container element (removed by `dispose`). */
@@ -123,9 +152,11 @@ export class Player {
     const bounds = project.contentBounds();
     // A project that shows nothing has no bounds: frame the origin instead.
     this.contentBounds = bounds.every(Number.isFinite) ? bounds : new Float32Array([-1, -1, 1, 1]);
-    this.resizeObserver = new ResizeObserver(() => this.resize());
-    this.resizeObserver.observe(canvas);
-    this.visibility = watchVisibility(canvas, (visible) => this.visibilityChanged(visible));
+    if (!isOffscreen(canvas)) {
+      this.resizeObserver = new ResizeObserver(() => this.resize());
+      this.resizeObserver.observe(canvas);
+      this.visibility = watchVisibility(canvas, (visible) => this.visibilityChanged(visible));
+    }
     this.resize();
     if (startErrors.length > 0) setTimeout(() => startErrors.forEach((e) => this.emitter.emit("error", e)), 0);
     this.schedule();
@@ -133,21 +164,32 @@ export class Player {
 
   /**
    * Loads the file and starts the player in `target`: a canvas, or an element the player
-   * fills with a canvas of its own. Rejects when the file cannot be loaded (an HTTP or
+   * fills with a canvas of its own, or an OffscreenCanvas (WebGPU only: in a worker, or
+   * from `transferControlToOffscreen`; import `@gelenk/player/worker` there, which has no
+   * element). Rejects when the file cannot be loaded (an HTTP or
    * network error, a corrupt or refused file) or an option is invalid, with a message that
    * names the problem; nothing is drawn then. Unknown `animation` or `skin` names go to
    * `on("error")` (right after this resolves) and the player shows the setup pose or skin.
    */
-  static async create(target: HTMLCanvasElement | HTMLElement, options: PlayerOptions): Promise<Player> {
+  static create(target: HTMLCanvasElement | HTMLElement, options: PlayerOptions): Promise<Player>;
+  static create(target: OffscreenCanvas, options: PlayerOptions): Promise<Player<OffscreenCanvas>>;
+  static async create(target: HTMLElement | OffscreenCanvas, options: PlayerOptions): Promise<Player<PlayerCanvas>> {
     const clear = parseBackground(options.background ?? "transparent");
     const fit = options.fit ?? "contain";
     if (!isFit(fit)) throw new Error(`fit "${fit}" is not "contain", "cover" or "none"`);
     const speed = finite("speed", options.speed ?? 1);
     const padding = finite("padding", options.padding ?? 16);
+    const dpr = finite("devicePixelRatio", options.devicePixelRatio ?? (globalThis.devicePixelRatio || 1));
     const core = await loadCore(options.flavor);
+    if (isOffscreen(target) && core.flavor === "webgl") {
+      throw new Error(
+        "an OffscreenCanvas needs WebGPU, which this browser lacks (the WebGL2 fallback draws into page canvases only)",
+      );
+    }
     const shared = acquireProject(core, options);
-    const ownCanvas = !(target instanceof HTMLCanvasElement);
-    let canvas: HTMLCanvasElement | undefined;
+    const offscreen = isOffscreen(target);
+    const ownCanvas = !offscreen && !(target instanceof HTMLCanvasElement);
+    let canvas: PlayerCanvas | undefined;
     let character: Character | undefined;
     let renderer: CanvasRenderer | undefined;
     const startErrors: Error[] = [];
@@ -170,10 +212,23 @@ export class Player {
           startErrors.push(toError(error));
         }
       }
-      canvas = target instanceof HTMLCanvasElement ? target : createCanvas(target);
-      sizeToElement(canvas);
-      renderer = gpu.createRenderer(canvas);
+      if (offscreen) {
+        canvas = target;
+        renderer = gpu.createOffscreenRenderer(target);
+      } else {
+        const page = target instanceof HTMLCanvasElement ? target : createCanvas(target);
+        canvas = page;
+        sizeToElement(page);
+        renderer = gpu.createRenderer(page);
+      }
       renderer.setProject(project);
+      if (options.premultipliedAlpha === false && renderer.alphaMode !== "postmultiplied") {
+        startErrors.push(
+          new Error(
+            `premultipliedAlpha: false is not available (${renderer.backend} canvases composite premultiplied or opaque pixels): drawing premultiplied`,
+          ),
+        );
+      }
       if (options.debug) setOverlays(renderer, options.debug);
       return new Player(
         canvas,
@@ -183,7 +238,7 @@ export class Player {
         gpu,
         renderer,
         shared.release,
-        { autoplay: options.autoplay ?? true, speed, fit, padding, clear },
+        { autoplay: options.autoplay ?? true, speed, fit, padding, clear, dpr },
         startErrors,
         ownCanvas,
       );
@@ -191,7 +246,7 @@ export class Player {
       // Nothing is left behind in wasm memory (or the page) when loading fails half-way.
       renderer?.free();
       character?.free();
-      if (ownCanvas) canvas?.remove();
+      if (ownCanvas) (canvas as HTMLCanvasElement | undefined)?.remove();
       shared.release();
       throw error;
     }
@@ -207,6 +262,14 @@ export class Player {
     return this.renderer.backend;
   }
 
+  /**
+   * Whether the canvas holds premultiplied colour: true wherever the browser composites
+   * premultiplied canvases (every WebGPU and WebGL2 browser), whatever `premultipliedAlpha` asked.
+   */
+  get premultipliedAlpha(): boolean {
+    return this.renderer.alphaMode !== "postmultiplied";
+  }
+
   /** Layer 0's time (seconds, or cycles for a blend space). */
   get time(): number {
     return this.character.time;
@@ -215,6 +278,18 @@ export class Player {
   /** The character's draw calls in the last frame (one per batch sharing an image and blend mode; overlays not counted). */
   get drawCalls(): number {
     return this.lastDrawCalls;
+  }
+
+  /**
+   * CPU time of one frame in milliseconds: the median time spent in the player's frame
+   * callback (advance, events, pose, draw list, GPU submission) over the last 60 frames;
+   * 0 before the first frame. GPU work that runs after the callback is not counted.
+   */
+  get frameTime(): number {
+    const count = Math.min(this.frames, FRAME_TIMES);
+    if (count === 0) return 0;
+    const sorted = this.frameTimes.slice(0, count).sort();
+    return sorted[Math.floor(count / 2)];
   }
 
   /** Whether the animations advance (the player still draws while paused, e.g. IK targets). */
@@ -374,7 +449,7 @@ export class Player {
 
   /** A world point (y up) in CSS pixels from the canvas's top left. */
   toScreen(x: number, y: number): [number, number] {
-    const dpr = this.canvas.width / Math.max(1, this.canvas.clientWidth);
+    const dpr = this.cssScale();
     return [
       (this.canvas.width / 2 + (x - this.view.centerX) * this.view.pixelsPerUnit) / dpr,
       (this.canvas.height / 2 - (y - this.view.centerY) * this.view.pixelsPerUnit) / dpr,
@@ -383,11 +458,28 @@ export class Player {
 
   /** The world point under CSS pixel (x, y) from the canvas's top left (e.g. the pointer). */
   toWorld(x: number, y: number): [number, number] {
-    const dpr = this.canvas.width / Math.max(1, this.canvas.clientWidth);
+    const dpr = this.cssScale();
     return [
       this.view.centerX + (x * dpr - this.canvas.width / 2) / this.view.pixelsPerUnit,
       this.view.centerY - (y * dpr - this.canvas.height / 2) / this.view.pixelsPerUnit,
     ];
+  }
+
+  /**
+   * Sets an OffscreenCanvas's drawing buffer to `width × height` canvas pixels (a page's
+   * canvas follows its element instead: this does nothing there) and refits the view.
+   */
+  setCanvasSize(width: number, height: number): void {
+    if (!isOffscreen(this.canvas)) return;
+    this.canvas.width = Math.max(1, Math.round(width));
+    this.canvas.height = Math.max(1, Math.round(height));
+    this.resize();
+  }
+
+  /** Canvas pixels per CSS pixel. */
+  private cssScale(): number {
+    if (isOffscreen(this.canvas)) return this.settings.dpr;
+    return this.canvas.width / Math.max(1, this.canvas.clientWidth);
   }
 
   /**
@@ -400,13 +492,13 @@ export class Player {
     this.disposed = true;
     cancelAnimationFrame(this.frameRequest);
     this.frameRequest = 0;
-    this.resizeObserver.disconnect();
-    this.visibility.stop();
+    this.resizeObserver?.disconnect();
+    this.visibility?.stop();
     this.renderer.free();
     this.character.free();
     this.releaseProject();
     this.emitter.clear();
-    if (this.ownCanvas) this.canvas.remove();
+    if (this.ownCanvas && !isOffscreen(this.canvas)) this.canvas.remove();
   }
 
   /** Runs a call into wasm; a thrown error goes to `on("error")` instead. */
@@ -427,15 +519,15 @@ export class Player {
 
   private resize(): void {
     if (this.disposed) return;
-    sizeToElement(this.canvas);
+    if (!isOffscreen(this.canvas)) sizeToElement(this.canvas);
     this.renderer.resize(this.canvas.width, this.canvas.height);
-    const dpr = window.devicePixelRatio || 1;
+    const dpr = isOffscreen(this.canvas) ? this.settings.dpr : window.devicePixelRatio || 1;
     const { width, height } = this.canvas;
     this.view = fitView(this.contentBounds, this.fitMode, width, height, this.settings.padding * dpr, dpr);
   }
 
   private schedule(): void {
-    if (this.frameRequest === 0 && !this.disposed && !this.failed && this.visibility.visible) {
+    if (this.frameRequest === 0 && !this.disposed && !this.failed && (this.visibility?.visible ?? true)) {
       this.frameRequest = requestAnimationFrame(this.frame);
     }
   }
@@ -456,6 +548,7 @@ export class Player {
     if (this.disposed) return;
     const dt = this.lastTimestamp === undefined ? 0 : Math.min(0.25, (timestamp - this.lastTimestamp) / 1000);
     this.lastTimestamp = timestamp;
+    const start = performance.now();
     try {
       if (this.playing) {
         this.character.advance(dt * this.playSpeed);
@@ -473,6 +566,7 @@ export class Player {
       this.emitter.emit("error", toError(error));
       return;
     }
+    this.frameTimes[this.frames % FRAME_TIMES] = performance.now() - start;
     this.frames++;
     if (this.frames === 1) this.emitter.emit("loaded", undefined);
     this.schedule();
@@ -504,6 +598,11 @@ function checkLayer(layer: number): number {
 function setOverlays(renderer: CanvasRenderer, debug: boolean | DebugOverlays): void {
   const o: DebugOverlays = debug === true ? { bones: true, ik: true } : debug === false ? {} : debug;
   renderer.setOverlays(o.bones ?? false, o.meshes ?? false, o.ik ?? false, o.cloth ?? false);
+}
+
+/** True for an OffscreenCanvas (checked first: a worker has no HTMLCanvasElement to test against). */
+function isOffscreen(canvas: unknown): canvas is OffscreenCanvas {
+  return typeof OffscreenCanvas !== "undefined" && canvas instanceof OffscreenCanvas;
 }
 
 /** A canvas that fills `container` (the player sizes its drawing buffer to it). */

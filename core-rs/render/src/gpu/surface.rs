@@ -117,12 +117,21 @@ impl PresentSurface {
         if view_format != config.format {
             config.view_formats = vec![view_format];
         }
-        // Premultiplied output composites correctly over the page behind the canvas.
+        // Premultiplied output composites correctly over the page behind the canvas. The
+        // renderer writes premultiplied colour, so `PostMultiplied` (straight alpha) would
+        // need a conversion pass, and no browser offers it (WebGPU canvases are
+        // "premultiplied" or "opaque"; wgpu's WebGL2 surface reports only `Opaque`).
         if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::PreMultiplied) {
             config.alpha_mode = wgpu::CompositeAlphaMode::PreMultiplied;
         }
         surface.configure(device, &config);
         Ok(Self { surface, config, view_format, device: device.clone() })
+    }
+
+    /// How the surface composites its pixels over what lies behind it: `PreMultiplied`
+    /// where the surface offers it, else the surface's default (e.g. `Opaque`).
+    pub fn alpha_mode(&self) -> wgpu::CompositeAlphaMode {
+        self.config.alpha_mode
     }
 
     /// The format renderers drawing here must be built for.
