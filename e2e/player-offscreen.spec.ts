@@ -3,6 +3,7 @@
 // WebGPU only: without it the worker's `Player.create` rejects with a clear message.
 import { expect, test } from "@playwright/test";
 import { PNG } from "pngjs";
+import { middleCoverage } from "./support";
 
 interface Status {
   frames?: number;
@@ -24,16 +25,7 @@ test("a worker plays the demo in an OffscreenCanvas", async ({ page }, testInfo)
   expect(result?.backend).toBe("WebGPU");
   expect(problems).toEqual([]);
   const shot = PNG.sync.read(await page.locator("#stage").screenshot());
-  let drawn = 0;
-  const x0 = Math.floor(shot.width * 0.3);
-  const x1 = Math.floor(shot.width * 0.7);
-  for (let y = Math.floor(shot.height * 0.2); y < shot.height * 0.8; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * shot.width + x) * 4;
-      if (shot.data[i] + shot.data[i + 1] + shot.data[i + 2] < 3 * 235) drawn++;
-    }
-  }
-  expect(drawn / ((x1 - x0) * shot.height * 0.6)).toBeGreaterThan(0.3);
+  expect(middleCoverage(shot)).toBeGreaterThan(0.3);
 });
 
 test("without WebGPU the worker's player says it needs it", async ({ page }, testInfo) => {

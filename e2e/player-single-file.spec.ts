@@ -5,6 +5,7 @@ import { existsSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import { expect, type Page, test } from "@playwright/test";
 import { PNG } from "pngjs";
+import { middleCoverage } from "./support";
 
 const script = fileURLToPath(new URL("../web/player/dist/gelenk-player.iife.js", import.meta.url));
 
@@ -46,16 +47,7 @@ test("a plain <script> tag plays the demo (WebGPU)", async ({ page }, testInfo) 
   expect(problems).toEqual([]);
   expect(await page.evaluate(() => (document.getElementById("hero") as Element).player?.backend)).toBe("WebGPU");
   const shot = PNG.sync.read(await page.locator("#hero").screenshot());
-  let drawn = 0;
-  const x0 = Math.floor(shot.width * 0.3);
-  const x1 = Math.floor(shot.width * 0.7);
-  for (let y = Math.floor(shot.height * 0.2); y < shot.height * 0.8; y++) {
-    for (let x = x0; x < x1; x++) {
-      const i = (y * shot.width + x) * 4;
-      if (shot.data[i] + shot.data[i + 1] + shot.data[i + 2] < 3 * 235) drawn++;
-    }
-  }
-  expect(drawn / ((x1 - x0) * shot.height * 0.6)).toBeGreaterThan(0.3);
+  expect(middleCoverage(shot)).toBeGreaterThan(0.3);
 
   // The global API: window.Gelenk.Player on a canvas of the page's own.
   const frames = await page.evaluate(async () => {

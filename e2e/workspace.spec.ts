@@ -4,19 +4,7 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { PNG } from "pngjs";
-
-async function open(page: Page): Promise<string[]> {
-  const errors: string[] = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  await page.goto("./");
-  await page.waitForFunction(() => (window.gelenk?.player.frames ?? 0) > 3, undefined, { timeout: 30_000 });
-  return errors;
-}
-
-async function nextFrames(page: Page): Promise<void> {
-  const seen = await page.evaluate(() => window.gelenk?.player.frames ?? 0);
-  await page.waitForFunction((n) => (window.gelenk?.player.frames ?? 0) > n + 2, seen);
-}
+import { nextFrames, openEditor as open } from "./support";
 
 async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
   // Away from the bones, so no hover highlight differs between pictures.
