@@ -1,5 +1,6 @@
 // `npm test`: installs what is missing, then runs every check in order and stops at the
 // first failure. Each step prints its name; the summary lists the time each took.
+import { buildSingleFile } from "./build-player.mjs";
 import {
   buildEditor,
   buildTypeScript,
@@ -33,6 +34,7 @@ const steps = [
   ["wasm build", buildWasm],
   ["TypeScript type check", buildTypeScript],
   ["lint and format (biome)", () => run("biome", ["check", "--error-on-warnings", "."])],
+  ["player single-file build", buildSingleFile],
   ["editor production build", buildEditor],
   ["Node tests (tests/)", () => run("node", ["--test", "tests/"])],
   ["browser tests (e2e/, Playwright)", () => run("playwright", ["test"])],
@@ -43,7 +45,7 @@ for (const [name, action] of steps) {
   step(name);
   const start = performance.now();
   try {
-    action();
+    await action();
   } catch (error) {
     console.error(`\n\x1b[31m✗ ${name} failed: ${error instanceof Error ? error.message : error}\x1b[0m`);
     process.exit(1);
