@@ -3,7 +3,7 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { PNG } from "pngjs";
-import { nextFrames, openEditor as open } from "./support";
+import { differingPixels, nextFrames, openEditor as open } from "./support";
 
 async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
   const bytes = await page.locator("#viewport").screenshot();
@@ -12,15 +12,6 @@ async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
   mkdirSync(dir, { recursive: true });
   writeFileSync(`${dir}/${name}.png`, bytes);
   return PNG.sync.read(bytes);
-}
-
-function differingPixels(a: PNG, b: PNG): number {
-  expect([a.width, a.height]).toEqual([b.width, b.height]);
-  let count = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) count++;
-  }
-  return count;
 }
 
 function boneRow(page: Page, name: string) {

@@ -1,5 +1,5 @@
 // Helpers the specs share: opening the editor, waiting for frames, reading pixels.
-import type { Page } from "@playwright/test";
+import { expect, type Page } from "@playwright/test";
 import type { PNG } from "pngjs";
 
 /** Opens the editor with the demo and waits for it to draw; returns the page errors seen. */
@@ -34,4 +34,14 @@ export function middleCoverage(shot: PNG): number {
     }
   }
   return drawn / ((x1 - x0) * (y1 - y0));
+}
+
+/** Pixels whose colour differs between two shots of one size (alpha ignored). */
+export function differingPixels(a: PNG, b: PNG): number {
+  expect([a.width, a.height]).toEqual([b.width, b.height]);
+  let count = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) count++;
+  }
+  return count;
 }

@@ -4,7 +4,7 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { PNG } from "pngjs";
-import { nextFrames, openEditor as open } from "./support";
+import { differingPixels, nextFrames, openEditor as open } from "./support";
 
 async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
   // Away from the bones, so no hover highlight differs between pictures.
@@ -15,15 +15,6 @@ async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
   mkdirSync(dir, { recursive: true });
   writeFileSync(`${dir}/${name}.png`, bytes);
   return PNG.sync.read(bytes);
-}
-
-function differingPixels(a: PNG, b: PNG): number {
-  expect([a.width, a.height]).toEqual([b.width, b.height]);
-  let count = 0;
-  for (let i = 0; i < a.data.length; i += 4) {
-    if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) count++;
-  }
-  return count;
 }
 
 type Rgb = [number, number, number];
