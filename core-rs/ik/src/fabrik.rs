@@ -1,17 +1,21 @@
 //! FABRIK (forward and backward reaching inverse kinematics) for chains of any length: the
 //! joints are moved as points, the tip onto the target and back from the root, which reaches
 //! targets near the edge of reach in a few passes where CCD crawls. Joint limits are applied
-//! to the angles after every pass, so the result always respects them.
+//! to the angles after every pass, so the result always respects them. FABRIK crawls in turn
+//! where a folded chain must swing round (a hundred passes and more), which CCD does in a few
+//! sweeps: so where the passes do not reach the target, CCD solves from the same start and the
+//! closer result is kept.
 
 use crate::angle::wrap180;
-use crate::ccd::{clamp_joints, effector_of};
+use crate::ccd::{ccd, clamp_joints, effector_of};
 use crate::{Ccd, CcdResult, Joint};
 
 /// Chains up to this long keep their points on the stack.
 const STACK_POINTS: usize = 33;
 
 /// Solves a chain by FABRIK; the same problem, joints and result as [`crate::ccd`]
-/// (`iterations` counts passes, each a backward and a forward reach). A target out of reach
+/// (`iterations` counts passes, each a backward and a forward reach, plus the CCD sweeps
+/// where the passes did not reach the target, so up to twice the cap). A target out of reach
 /// straightens the chain towards it. Non-finite input leaves the joints unchanged and returns
 /// 0 iterations at infinite distance.
 pub fn fabrik(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
@@ -28,14 +32,18 @@ pub fn fabrik(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
     let gap = |(x, y): (f64, f64)| (x - target.0).hypot(y - target.1);
     clamp_joints(parent, joints);
 
-    let mut stack = [(0.0, 0.0); STACK_POINTS];
-    let mut heap = Vec::new();
-    let points: &mut [(f64, f64)] = if joints.len() < STACK_POINTS {
-        &mut stack[..=joints.len()]
+    let n = joints.len();
+    let mut stack_points = [(0.0, 0.0); STACK_POINTS];
+    let mut stack_start = [Joint { angle: 0.0, length: 0.0, min: 0.0, max: 0.0 }; STACK_POINTS];
+    let (mut heap_points, mut heap_start) = (Vec::new(), Vec::new());
+    let (points, start): (&mut [(f64, f64)], &mut [Joint]) = if n < STACK_POINTS {
+        (&mut stack_points[..=n], &mut stack_start[..n])
     } else {
-        heap.resize(joints.len() + 1, (0.0, 0.0));
-        &mut heap
+        heap_points.resize(n + 1, (0.0, 0.0));
+        heap_start.resize(n, joints[0]);
+        (&mut heap_points, &mut heap_start)
     };
+    start.copy_from_slice(joints);
     // Without limits the passes work on the points alone; the angles are read once at the end.
     let free = joints.iter().all(|j| j.min <= -180.0 && j.max >= 180.0);
     let mut iterations = 0;
@@ -63,6 +71,13 @@ pub fn fabrik(ik: &Ccd, joints: &mut [Joint]) -> CcdResult {
         }
         // The distance the caller will see: from the angles as stored.
         distance = gap(effector_of(origin, parent, joints));
+    }
+    if distance > tolerance && iterations == ik.iterations {
+        let by_ccd = ccd(ik, start);
+        if (by_ccd.distance as f64) < distance {
+            joints.copy_from_slice(start);
+            return CcdResult { iterations: iterations + by_ccd.iterations, ..by_ccd };
+        }
     }
     CcdResult { iterations, distance: distance.min(f32::MAX as f64) as f32 }
 }
