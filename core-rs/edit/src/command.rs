@@ -39,6 +39,63 @@ pub struct SlotProps {
     pub attachment: Option<Option<String>>,
 }
 
+/// How a mesh is generated from an image's alpha (see `gelenk_mesh::generate::Params` for
+/// the ranges: threshold 0–254, padding and detail 0–100 px, density 0 (automatic) or a
+/// spacing of 1–65536 px).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshParams {
+    pub alpha_threshold: u8,
+    pub padding: f32,
+    pub detail: f32,
+    pub density: f32,
+}
+
+impl Default for MeshParams {
+    fn default() -> Self {
+        let p = gelenk_mesh::generate::Params::default();
+        Self { alpha_threshold: p.alpha_threshold, padding: p.padding, detail: p.detail, density: p.density }
+    }
+}
+
+/// A mesh given outright: positions in the slot bone's space (setup pose), UVs into the
+/// attachment's image, triangles, how many of the first vertices are the outline, and
+/// optionally per vertex the bones that move it with their weights (normalized by the
+/// command; the bind positions are taken from the setup pose).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MeshData {
+    pub vertices: Vec<[f32; 2]>,
+    pub uvs: Vec<[f32; 2]>,
+    pub triangles: Vec<[u32; 3]>,
+    pub hull: usize,
+    pub weights: Option<Vec<Vec<(BoneId, f32)>>>,
+}
+
+/// What a weight brush dab does to the painted bone's weight `w` of a vertex, where `s` is
+/// the brush strength times the vertex's falloff (0–1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BrushMode {
+    /// `w + s`.
+    Add,
+    /// `w − s`.
+    Subtract,
+    /// Towards the average of the vertex's neighbours (all the vertex's bones), by `s`.
+    Smooth,
+    /// Towards the brush strength: `w + (strength − w) · falloff`.
+    Replace,
+}
+
+/// A change to a slot mesh's weights. Every vertex stays normalized (its weights sum to 1,
+/// at most four bones).
+#[derive(Debug, Clone, PartialEq)]
+pub enum WeightEdit {
+    /// One brush dab: `vertices` are (vertex index, falloff 0–1) pairs.
+    Paint { bone: BoneId, mode: BrushMode, strength: f32, vertices: Vec<(u32, f32)> },
+    /// Rescales every vertex's weights to sum to 1 (at most four bones, none twice).
+    Normalize,
+    /// Drops influences below `threshold` (a vertex keeps its largest) and renormalizes.
+    Prune { threshold: f32 },
+}
+
 /// What a rename applies to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Named {
@@ -115,6 +172,29 @@ pub enum Command {
         mix: Option<f32>,
         bend: Option<IkBend>,
     },
+    /// Turns the slot's shown attachment (a region, or a mesh to regenerate) into a mesh
+    /// generated from its image's alpha, in the same place. A weighted mesh is weighted
+    /// again automatically over the bones it had.
+    MeshFromImage {
+        slot: SlotId,
+        params: MeshParams,
+    },
+    /// Replaces the slot's shown attachment with the given mesh (same name and image).
+    SetMesh {
+        slot: SlotId,
+        mesh: MeshData,
+    },
+    /// Binds the slot's mesh to `bones` with automatic weights; no bones: the slot's bone
+    /// and the bones below it whose origin lies within the mesh's bounds.
+    AutoWeights {
+        slot: SlotId,
+        bones: Vec<BoneId>,
+    },
+    /// Paints, normalizes or prunes the weights of the slot's mesh.
+    EditWeights {
+        slot: SlotId,
+        edit: WeightEdit,
+    },
 }
 
 impl Command {
@@ -132,6 +212,12 @@ impl Command {
             Command::MoveSlot { .. } => "Change draw order".into(),
             Command::AddIk { name, .. } => format!("Add IK {name}"),
             Command::SetIk { .. } => "Edit IK".into(),
+            Command::MeshFromImage { .. } => "Generate mesh".into(),
+            Command::SetMesh { .. } => "Set mesh".into(),
+            Command::AutoWeights { .. } => "Auto weights".into(),
+            Command::EditWeights { edit: WeightEdit::Paint { .. }, .. } => "Paint weights".into(),
+            Command::EditWeights { edit: WeightEdit::Normalize, .. } => "Normalize weights".into(),
+            Command::EditWeights { edit: WeightEdit::Prune { .. }, .. } => "Prune weights".into(),
         }
     }
 }

@@ -10,14 +10,16 @@ mod error;
 mod geometry;
 mod history;
 mod ids;
+mod mesh;
 pub mod names;
 mod ops;
 mod state;
 
-pub use command::{BoneProps, Command, Named, Placement, SlotProps};
+pub use command::{BoneProps, BrushMode, Command, MeshData, MeshParams, Named, Placement, SlotProps, WeightEdit};
 pub use error::EditError;
 pub use history::MAX_STEPS;
 pub use ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
+pub use mesh::MeshView;
 pub use ops::MAX_NAME;
 pub use state::{AttachmentRef, Section};
 
@@ -296,6 +298,12 @@ impl EditSession {
 
     pub fn slot(&self, id: SlotId) -> Result<&FileSlot, EditError> {
         self.state.slot(id).map(|i| &self.state.file.slots[i])
+    }
+
+    /// The mesh slot `id` shows in the setup pose (`None`: a region or nothing), with its
+    /// vertices at their setup-pose world positions.
+    pub fn slot_mesh(&self, id: SlotId) -> Result<Option<MeshView>, EditError> {
+        mesh::view(&self.state, &self.doc, id)
     }
 
     pub fn bone_id(&self, name: &str) -> Option<BoneId> {

@@ -4,6 +4,7 @@
 use crate::command::{BoneProps, Command, Named, Placement, SlotProps};
 use crate::geometry::{local_from_world, setup_world, to_local_direction, to_local_point};
 use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
+use crate::mesh;
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
 use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot};
@@ -25,6 +26,10 @@ pub(crate) fn sections(command: &Command) -> &'static [Section] {
         Command::AddSlot { .. } => &[Slots, Skins, Animations],
         Command::SetSlot { .. } | Command::MoveSlot { .. } => &[Slots],
         Command::AddIk { .. } | Command::SetIk { .. } => &[Ik],
+        Command::MeshFromImage { .. }
+        | Command::SetMesh { .. }
+        | Command::AutoWeights { .. }
+        | Command::EditWeights { .. } => &[Skins],
     }
 }
 
@@ -59,6 +64,10 @@ pub(crate) fn run(state: &mut State, doc: &Document, command: Command) -> Result
             }
             Ok(None)
         }
+        Command::MeshFromImage { slot, params } => mesh::mesh_from_image(state, doc, slot, &params).map(|()| None),
+        Command::SetMesh { slot, mesh } => mesh::set_mesh(state, doc, slot, mesh).map(|()| None),
+        Command::AutoWeights { slot, bones } => mesh::auto_weights(state, doc, slot, &bones).map(|()| None),
+        Command::EditWeights { slot, edit } => mesh::edit_weights(state, doc, slot, edit).map(|()| None),
     }
 }
 

@@ -6,7 +6,10 @@
 mod common;
 
 use common::{arm, assert_loads, png};
-use gelenk_edit::{BoneId, BoneProps, Command, EditSession, IkId, ImageId, Named, Placement, SlotId, SlotProps};
+use gelenk_edit::{
+    BoneId, BoneProps, BrushMode, Command, EditSession, IkId, ImageId, MeshData, MeshParams, Named, Placement, SlotId,
+    SlotProps, WeightEdit,
+};
 use gelenk_model::file::{BlendMode, IkBend, IkKind};
 use proptest::prelude::*;
 use std::sync::Arc;
@@ -27,6 +30,12 @@ enum Op {
     MoveSlot { slot: u8, index: usize },
     AddIk { name: u8, first: u8, two: bool, target: u8 },
     SetIk { ik: u8, mix: f32, bend: bool },
+    Mesh { slot: u8, padding: f32, detail: u8 },
+    SetMesh { slot: u8, vertex: f32, weighted: u8 },
+    AutoWeights { slot: u8, bones: u8 },
+    Paint { slot: u8, bone: u8, mode: u8, strength: f32, vertex: u8, falloff: f32 },
+    Normalize { slot: u8 },
+    Prune { slot: u8, threshold: f32 },
     Begin,
     Commit,
     Cancel,
@@ -59,6 +68,16 @@ fn op() -> impl Strategy<Value = Op> {
             target
         }),
         (sel(), 0.0f32..1.5, any::<bool>()).prop_map(|(ik, mix, bend)| Op::SetIk { ik, mix, bend }),
+        (sel(), prop_oneof![4 => 0.0f32..12.0, 1 => Just(f32::NAN), 1 => Just(-1.0f32)], sel())
+            .prop_map(|(slot, padding, detail)| Op::Mesh { slot, padding, detail }),
+        (sel(), number(), sel()).prop_map(|(slot, vertex, weighted)| Op::SetMesh { slot, vertex, weighted }),
+        (sel(), sel()).prop_map(|(slot, bones)| Op::AutoWeights { slot, bones }),
+        (sel(), sel(), sel(), prop_oneof![4 => 0.0f32..1.0, 1 => Just(f32::NAN)], sel(), 0.0f32..1.2).prop_map(
+            |(slot, bone, mode, strength, vertex, falloff)| Op::Paint { slot, bone, mode, strength, vertex, falloff }
+        ),
+        sel().prop_map(|slot| Op::Normalize { slot }),
+        (sel(), prop_oneof![0.0f32..0.5, Just(f32::INFINITY)])
+            .prop_map(|(slot, threshold)| Op::Prune { slot, threshold }),
         Just(Op::Begin),
         Just(Op::Commit),
         Just(Op::Cancel),
@@ -162,6 +181,42 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
             mix: Some(mix),
             bend: Some(if bend { IkBend::Negative } else { IkBend::Positive }),
         },
+        Op::Mesh { slot, padding, detail } => Command::MeshFromImage {
+            slot: SlotId(pick(&slots, slot)),
+            params: MeshParams { padding, detail: f32::from(detail % 4), ..MeshParams::default() },
+        },
+        Op::SetMesh { slot, vertex, weighted } => {
+            let weights = (weighted % 2 == 0).then(|| vec![vec![(bone(weighted), 1.0)]; 3]);
+            Command::SetMesh {
+                slot: SlotId(pick(&slots, slot)),
+                mesh: MeshData {
+                    vertices: vec![[0.0, 0.0], [vertex, 0.0], [0.0, 10.0]],
+                    uvs: vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+                    triangles: vec![[0, 1, 2]],
+                    hull: 3,
+                    weights,
+                },
+            }
+        }
+        Op::AutoWeights { slot, bones: b } => {
+            let chosen = if b % 3 == 0 { vec![] } else { vec![bone(b), bone(b / 3)] };
+            Command::AutoWeights { slot: SlotId(pick(&slots, slot)), bones: chosen }
+        }
+        Op::Paint { slot, bone: b, mode, strength, vertex, falloff } => Command::EditWeights {
+            slot: SlotId(pick(&slots, slot)),
+            edit: WeightEdit::Paint {
+                bone: bone(b),
+                mode: [BrushMode::Add, BrushMode::Subtract, BrushMode::Smooth, BrushMode::Replace][mode as usize % 4],
+                strength,
+                vertices: vec![(u32::from(vertex % 6), falloff), (u32::from(vertex % 3), falloff / 2.0)],
+            },
+        },
+        Op::Normalize { slot } => {
+            Command::EditWeights { slot: SlotId(pick(&slots, slot)), edit: WeightEdit::Normalize }
+        }
+        Op::Prune { slot, threshold } => {
+            Command::EditWeights { slot: SlotId(pick(&slots, slot)), edit: WeightEdit::Prune { threshold } }
+        }
         Op::Begin => return s.begin("drag"),
         Op::Commit => return s.commit().map(|_| ()),
         Op::Cancel => return s.cancel().map(|_| ()),

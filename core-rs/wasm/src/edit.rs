@@ -8,7 +8,8 @@
 use crate::{Character, Project};
 use gelenk_edit::names::{name_of, parse};
 use gelenk_edit::{
-    BoneId, BoneProps, ChangeSet, Command, EditError, EditSession, IkId, ImageId, Named, Placement, SlotId, SlotProps,
+    BoneId, BoneProps, BrushMode, ChangeSet, Command, EditError, EditSession, IkId, ImageId, MeshData, MeshParams,
+    Named, Placement, SlotId, SlotProps, WeightEdit,
 };
 use gelenk_pose::Instance;
 use js_sys::{Array, Object, Reflect};
@@ -55,6 +56,22 @@ export interface EditorIk {
   id: number; name: string; kind: "aim" | "twoBone" | "ccd";
   bones: string[]; target: string; mix: number; bend: "positive" | "negative";
 }
+/** The mesh a slot shows: its setup-pose world vertices as x, y pairs, UVs, triangles. */
+export interface EditorMesh {
+  attachment: string;
+  image: string;
+  vertices: Float32Array;
+  uvs: Float32Array;
+  /** Three vertex indices per triangle. */
+  triangles: Uint32Array;
+  triangleCount: number;
+  /** The first `hull` vertices are the outline. */
+  hull: number;
+  /** Bound to bones (else it follows the slot's bone). */
+  weighted: boolean;
+  /** The ids of the bones that move it, in order of first use. */
+  bones: number[];
+}
 /** Every step's label, oldest first; `position` of them are applied, the rest can be redone. */
 export interface EditorHistory { labels: string[]; position: number; open?: string; }
 "#;
@@ -73,6 +90,8 @@ extern "C" {
     pub type EditorIks;
     #[wasm_bindgen(typescript_type = "EditorHistory")]
     pub type EditorHistory;
+    #[wasm_bindgen(typescript_type = "EditorMesh | undefined")]
+    pub type EditorMeshOrNone;
 }
 
 fn js_err(e: EditError) -> JsError {
@@ -331,6 +350,144 @@ impl Editor {
     pub fn set_ik_bend(&mut self, ik: u32, bend: &str) -> Result<EditorChange, JsError> {
         let bend = Some(parse("bend direction", bend).map_err(js_err)?);
         self.run(Command::SetIk { ik: IkId(ik), mix: None, bend })
+    }
+
+    // --- meshes and weights ---
+
+    /// Turns the slot's shown attachment (a region, or a mesh to regenerate) into a mesh
+    /// from its image's alpha: threshold 0–254, padding and detail 0–100 px, density 0
+    /// (automatic) or an interior spacing of 1–65536 px. A weighted mesh stays weighted
+    /// (auto weights over the bones it had).
+    #[wasm_bindgen(js_name = meshFromImage)]
+    pub fn mesh_from_image(
+        &mut self,
+        slot: u32,
+        alpha_threshold: u8,
+        padding: f32,
+        detail: f32,
+        density: f32,
+    ) -> Result<EditorChange, JsError> {
+        let params = MeshParams { alpha_threshold, padding, detail, density };
+        self.run(Command::MeshFromImage { slot: SlotId(slot), params })
+    }
+
+    /// Replaces the slot's shown attachment with an unweighted mesh: `vertices` (x, y pairs
+    /// in the slot bone's space), `uvs` (u, v pairs), `triangles` (index triples), the first
+    /// `hull` vertices being the outline.
+    #[wasm_bindgen(js_name = setMesh)]
+    pub fn set_mesh(
+        &mut self,
+        slot: u32,
+        vertices: &[f32],
+        uvs: &[f32],
+        triangles: &[u32],
+        hull: usize,
+    ) -> Result<EditorChange, JsError> {
+        if !vertices.len().is_multiple_of(2) || !uvs.len().is_multiple_of(2) || !triangles.len().is_multiple_of(3) {
+            return Err(JsError::new("vertices and uvs come in pairs, triangles in triples"));
+        }
+        let pairs = |v: &[f32]| v.chunks_exact(2).map(|p| [p[0], p[1]]).collect();
+        let mesh = MeshData {
+            vertices: pairs(vertices),
+            uvs: pairs(uvs),
+            triangles: triangles.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
+            hull,
+            weights: None,
+        };
+        self.run(Command::SetMesh { slot: SlotId(slot), mesh })
+    }
+
+    /// Binds the slot's mesh to `bones` (ids) with automatic weights; none: the slot's
+    /// bone and the bones below it whose origin lies within the mesh.
+    #[wasm_bindgen(js_name = autoWeights)]
+    pub fn auto_weights(&mut self, slot: u32, bones: Vec<u32>) -> Result<EditorChange, JsError> {
+        self.run(Command::AutoWeights { slot: SlotId(slot), bones: bones.into_iter().map(BoneId).collect() })
+    }
+
+    /// One weight brush dab of `bone` on the slot's mesh: `mode` "add", "subtract",
+    /// "smooth" or "replace"; `strength` 0–1; per painted vertex its index and falloff (0–1).
+    #[wasm_bindgen(js_name = paintWeights)]
+    pub fn paint_weights(
+        &mut self,
+        slot: u32,
+        bone: u32,
+        mode: &str,
+        strength: f32,
+        vertices: &[u32],
+        falloffs: &[f32],
+    ) -> Result<EditorChange, JsError> {
+        let mode = match mode {
+            "add" => BrushMode::Add,
+            "subtract" => BrushMode::Subtract,
+            "smooth" => BrushMode::Smooth,
+            "replace" => BrushMode::Replace,
+            other => return Err(JsError::new(&format!("no brush mode '{other}' (add, subtract, smooth, replace)"))),
+        };
+        if vertices.len() != falloffs.len() {
+            return Err(JsError::new("give one falloff per painted vertex"));
+        }
+        let vertices = vertices.iter().copied().zip(falloffs.iter().copied()).collect();
+        self.run(Command::EditWeights {
+            slot: SlotId(slot),
+            edit: WeightEdit::Paint { bone: BoneId(bone), mode, strength, vertices },
+        })
+    }
+
+    /// Rescales every vertex's weights of the slot's mesh to sum to 1.
+    #[wasm_bindgen(js_name = normalizeWeights)]
+    pub fn normalize_weights(&mut self, slot: u32) -> Result<EditorChange, JsError> {
+        self.run(Command::EditWeights { slot: SlotId(slot), edit: WeightEdit::Normalize })
+    }
+
+    /// Drops the slot mesh's influences below `threshold` (0–1) and renormalizes.
+    #[wasm_bindgen(js_name = pruneWeights)]
+    pub fn prune_weights(&mut self, slot: u32, threshold: f32) -> Result<EditorChange, JsError> {
+        self.run(Command::EditWeights { slot: SlotId(slot), edit: WeightEdit::Prune { threshold } })
+    }
+
+    /// The mesh the slot shows in the setup pose; undefined for a region or nothing.
+    #[wasm_bindgen(js_name = slotMesh)]
+    pub fn slot_mesh(&self, slot: u32) -> Result<EditorMeshOrNone, JsError> {
+        let Some(mesh) = self.session.slot_mesh(SlotId(slot)).map_err(js_err)? else {
+            return Ok(JsValue::UNDEFINED.unchecked_into());
+        };
+        let flat = |v: &[[f32; 2]]| js_sys::Float32Array::from(v.as_flattened()).into();
+        let triangles: JsValue = js_sys::Uint32Array::from(mesh.triangles.as_flattened()).into();
+        let mut bones: Vec<u32> = Vec::new();
+        for &(b, _) in mesh.weights.iter().flatten().flatten() {
+            if !bones.contains(&b.0) {
+                bones.push(b.0);
+            }
+        }
+        let bones: Array = bones.into_iter().map(JsValue::from).collect();
+        Ok(JsValue::from(object(&[
+            ("attachment", mesh.attachment.as_str().into()),
+            ("image", mesh.image.as_str().into()),
+            ("vertices", flat(&mesh.vertices)),
+            ("uvs", flat(&mesh.uvs)),
+            ("triangles", triangles),
+            ("triangleCount", (mesh.triangles.len() as f64).into()),
+            ("hull", (mesh.hull as f64).into()),
+            ("weighted", mesh.weights.is_some().into()),
+            ("bones", bones.into()),
+        ]))
+        .unchecked_into())
+    }
+
+    /// `bone`'s weight on each vertex of the slot's mesh (an unweighted mesh is all its
+    /// slot's bone); empty for a region or nothing.
+    #[wasm_bindgen(js_name = slotWeights)]
+    pub fn slot_weights(&self, slot: u32, bone: u32) -> Result<Vec<f32>, JsError> {
+        let Some(mesh) = self.session.slot_mesh(SlotId(slot)).map_err(js_err)? else { return Ok(Vec::new()) };
+        Ok(match &mesh.weights {
+            Some(lists) => {
+                lists.iter().map(|list| list.iter().find(|(b, _)| b.0 == bone).map_or(0.0, |&(_, w)| w)).collect()
+            }
+            None => {
+                let own = self.session.slot(SlotId(slot)).ok().and_then(|s| self.session.bone_id(&s.bone));
+                vec![if own == Some(BoneId(bone)) { 1.0 } else { 0.0 }; mesh.vertices.len()]
+            }
+        })
     }
 
     // --- history ---

@@ -2,11 +2,13 @@
 // (or chosen with Import…) become image assets, all of one drop in one undo step; a file
 // that is not a PNG is named in the status bar and changes nothing. Dragging an asset onto
 // a bone in the viewport, or "Attach to bone", puts it on the bone as a slot with a region.
+// A dropped or chosen .psd brings its visible layers in as images and slots (psd-import.ts).
 import type { EditorImage } from "@gelenk/core";
 import type { Player } from "@gelenk/player";
 import { freeName } from "./bone-tool.js";
 import { el } from "./dom.js";
 import type { OverlayView } from "./overlays.js";
+import { importPsd, isPsdFile } from "./psd-import.js";
 import type { EditSession } from "./session.js";
 
 /** The drag payload of an asset row: the image's id. */
@@ -20,7 +22,7 @@ export interface StatusBar {
 }
 
 export interface Assets {
-  /** Imports the PNG files among `files` (one undo step). */
+  /** Imports the PNG files among `files` (one undo step), then each PSD (one step each). */
   importFiles(files: readonly File[]): Promise<void>;
   /** Puts image `imageId` on the bone `boneId` as a new slot (one undo step). */
   attach(imageId: number, boneId: number): void;
@@ -44,20 +46,20 @@ export function createAssets(
 ): Assets {
   const input = el("input", {
     type: "file",
-    accept: "image/png,.png",
+    accept: "image/png,.png,.psd,image/vnd.adobe.photoshop",
     multiple: true,
     hidden: true,
     id: "import-input",
   });
   const importButton = el(
     "button",
-    { type: "button", id: "import", class: "panel-action", title: "Import PNG images (or drop them here)" },
+    { type: "button", id: "import", class: "panel-action", title: "Import PNG or PSD files (or drop them here)" },
     "Import…",
   );
   const title = root.querySelector(".sidebar-title");
   title?.append(importButton);
   const list = el("ul", { class: "assets", id: "assets-list", role: "listbox", "aria-label": "Images" });
-  const hint = el("p", { class: "hint drop-hint" }, "Drop PNG files here or on the viewport.");
+  const hint = el("p", { class: "hint drop-hint" }, "Drop PNG or PSD files here or on the viewport.");
   const attachButton = el(
     "button",
     { type: "button", id: "attach", title: "Put the chosen image on the selected bone (or drag it onto a bone)" },
@@ -143,7 +145,17 @@ export function createAssets(
   };
   attachButton.addEventListener("click", attachSelected);
 
-  const importFiles = async (files: readonly File[]) => {
+  const importFiles = async (all: readonly File[]) => {
+    for (const file of all.filter(isPsdFile)) {
+      const layers = await importPsd(file, session, status);
+      for (const image of layers) thumbs.set(image.id, URL.createObjectURL(image.png));
+      if (layers.length > 0) {
+        chosen = layers.at(-1)?.id;
+        build();
+      }
+    }
+    const files = all.filter((file) => !isPsdFile(file));
+    if (files.length === 0) return;
     const read: { name: string; bytes: Uint8Array; file: File }[] = [];
     const refused: string[] = [];
     for (const [i, file] of files.entries()) {

@@ -12,10 +12,16 @@ export const SHORTCUTS: readonly { group: string; keys: readonly [string, string
     group: "Tools",
     keys: [
       ["V", "Select tool: click a bone to select it (Shift adds)"],
+      ["Drag", "Setup pose: drag a selected bone to move it (Shift: whole units; Escape puts it back)"],
+      [`${MOD}drag`, "Setup pose: rotate the selected bone about its origin (Shift: 15° steps)"],
       ["B", "Bone tool: drag from the selected bone to draw a child"],
       ["Delete", "Delete the selected bone"],
       ["F2", "Rename the focused bone in the hierarchy"],
     ],
+  },
+  {
+    group: "Constraints",
+    keys: [["Add IK", "Select the chain's bones, then Shift-click the target last: 1 bone aims, 2 two-bone, 3+ CCD"]],
   },
   {
     group: "View",

@@ -1,6 +1,7 @@
 // The hierarchy panel: bones nested under their parents, each bone's slots under it.
-// Click selects (Shift adds), double-click or F2 renames in place, dragging a bone onto
-// another makes it that bone's child (keeping where it is), the caret folds a branch.
+// Click selects (Shift adds; a slot row selects the slot, for its mesh in the inspector,
+// and its bone), double-click or F2 renames in place, dragging a bone onto another makes
+// it that bone's child (keeping where it is), the caret folds a branch.
 // Names are always set as text, never parsed as HTML.
 import type { EditorBone, EditorSlot } from "@gelenk/core";
 import { el } from "./dom.js";
@@ -18,6 +19,7 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
   let renaming = false;
 
   const rows = new Map<number, HTMLElement>();
+  const slotRows = new Map<number, HTMLElement>();
   /** The bone being dragged onto a new parent (dragover cannot read the drag's data). */
   let dragged: number | undefined;
   const clearDropMark = () => {
@@ -35,6 +37,7 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
     if (next === signature || renaming) return;
     signature = next;
     rows.clear();
+    slotRows.clear();
     const children = new Map<number | undefined, EditorBone[]>();
     for (const bone of bones) {
       const list = children.get(bone.parent) ?? [];
@@ -131,14 +134,31 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
       detail.textContent = slot.attachment ?? "";
       const row = el(
         "div",
-        { class: "tree-row slot-row", "data-slot-id": String(slot.id), style: `--depth: ${depth}` },
+        { class: "tree-row slot-row", tabindex: "0", "data-slot-id": String(slot.id), style: `--depth: ${depth}` },
         el("span", { class: "tree-caret", "aria-hidden": "true" }),
         el("span", { class: "tree-icon slot-icon", "aria-hidden": "true" }),
         name,
         detail,
       );
-      // A slot belongs to its bone: clicking it selects the bone.
-      row.addEventListener("click", () => session.selectBone(slot.bone));
+      // Clicking a slot selects it (for its mesh and weights in the inspector) and its bone;
+      // clicking the selected slot again lets it go.
+      const pick = () => {
+        const again = session.selectedSlot === slot.id;
+        session.selectSlot(again ? undefined : slot.id);
+        if (!again) session.selectBone(slot.bone);
+      };
+      row.addEventListener("click", pick);
+      row.addEventListener("keydown", (event) => {
+        if (event.key === "Enter" || event.key === " ") {
+          event.preventDefault();
+          pick();
+        } else if (event.key === "ArrowDown" || event.key === "ArrowUp") {
+          event.preventDefault();
+          const all = [...tree.querySelectorAll<HTMLElement>(".tree-row")];
+          all[all.indexOf(row) + (event.key === "ArrowDown" ? 1 : -1)]?.focus();
+        }
+      });
+      slotRows.set(slot.id, row);
       return el("li", { role: "treeitem" }, row);
     };
     tree.replaceChildren(...(children.get(undefined) ?? []).map((b) => item(b, 0)));
@@ -185,11 +205,17 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
       row.classList.toggle("selected", on);
       row.setAttribute("aria-selected", String(on));
     }
+    for (const [id, row] of slotRows) {
+      const on = id === session.selectedSlot;
+      row.classList.toggle("selected", on);
+      row.setAttribute("aria-selected", String(on));
+    }
   };
 
   session.onChange((change) => {
     if (change === "reset" || change.sections.some((s) => s === "bones" || s === "slots")) build();
   });
   view.onChange(mark);
+  session.onSlotSelect(mark);
   build();
 }

@@ -1,7 +1,9 @@
 // The inspector: the selected bone's name and setup-pose properties as fields. Dragging
-// a label scrubs (one undo step per drag); typing commits on Enter or when leaving.
+// a label scrubs (one undo step per drag); typing commits on Enter or when leaving. Below,
+// for a slot selected in the hierarchy, its mesh and weights (mesh-panel.ts).
 import type { EditorBone } from "@gelenk/core";
 import { el } from "./dom.js";
+import { createMeshPanel, type MeshPanelOptions } from "./mesh-panel.js";
 import { numberField } from "./number-field.js";
 import type { EditSession } from "./session.js";
 
@@ -43,6 +45,7 @@ export function createInspector(
   root: HTMLElement,
   session: EditSession,
   onSelectionChange: (f: () => void) => void,
+  mesh?: MeshPanelOptions,
 ): void {
   const heading = el("p", { class: "inspector-target", id: "inspector-target" });
   const nameInput = el("input", {
@@ -115,6 +118,8 @@ export function createInspector(
   );
   const empty = el("p", { class: "hint" }, "Select a bone in the hierarchy or the viewport.");
   root.append(heading, empty, body);
+  // The selected slot's mesh and weights, below the bone.
+  if (mesh) createMeshPanel(root, session, mesh);
 
   const update = () => {
     const bone = selected();

@@ -8,6 +8,7 @@ import { createAssets, type StatusBar } from "./assets.js";
 import { Autosave } from "./autosave.js";
 import { attachBoneTool } from "./bone-tool.js";
 import { Camera } from "./camera.js";
+import { createConstraintsPanel } from "./constraints-panel.js";
 import { attachDeleteBone } from "./delete-bone.js";
 import { el } from "./dom.js";
 import { attachGrid } from "./grid.js";
@@ -24,6 +25,8 @@ import { offerRestore } from "./restore.js";
 import { attachSelectTool } from "./select-tool.js";
 import { EditSession } from "./session.js";
 import { createToolStrip, createViewCorner } from "./tools.js";
+import { attachTransformTool } from "./transform-tool.js";
+import { attachWeightBrush } from "./weight-brush.js";
 
 const DEMO_URL = "demo/hero.gelenk";
 
@@ -39,6 +42,7 @@ const hierarchyPanel = document.getElementById("hierarchy-panel") as HTMLElement
 const assetsPanel = document.getElementById("assets-panel") as HTMLElement;
 const historyPanel = document.getElementById("history-panel") as HTMLElement;
 const inspectorPanel = document.getElementById("inspector-panel") as HTMLElement;
+const constraintsPanel = document.getElementById("constraints-panel") as HTMLElement;
 const stage = document.querySelector(".stage") as HTMLElement;
 const viewportBar = document.getElementById("viewport-bar") as HTMLElement;
 
@@ -101,10 +105,32 @@ async function start(): Promise<void> {
   // Navigation and the bone tool listen on the stage before the canvas's own tools.
   const nav = attachNavigation(stage, viewport, camera, () => toggle());
   const boneTool = attachBoneTool(stage, viewport, player, session, view, nav);
+  // The weight brush paints on the setup pose with the heat map shown (mesh-panel.ts).
+  const brush = attachWeightBrush(stage, viewport, player, session, {
+    spaceHeld: () => nav.spaceHeld,
+    onActivate: () => {
+      document.getElementById("tool-select")?.click();
+      if (!session.setupMode) setup.click();
+      view.setShown("meshes", true);
+      view.setShown("weights", true);
+    },
+    error: (text) => statusBar.error(text),
+  });
   const reach = attachReachTool(viewport, player);
   attachSelectTool(viewport, player, view, reach);
+  // Dragging a selected bone on the setup pose moves (Ctrl: rotates) it; before the reach
+  // and select tools see the press.
+  attachTransformTool(stage, viewport, player, session, view, {
+    enabled: () => !boneTool.active && session.setupMode && view.isShown("bones"),
+    spaceHeld: () => nav.spaceHeld,
+  });
   createHierarchy(hierarchyPanel, session, view);
-  createInspector(inspectorPanel, session, (update) => view.onChange(update));
+  createInspector(inspectorPanel, session, (update) => view.onChange(update), {
+    view,
+    brush,
+    show: (layer) => view.setShown(layer, true),
+  });
+  createConstraintsPanel(constraintsPanel, session, view, statusBar);
   createHistoryPanel(historyPanel, session);
   attachUndoKeys(session);
   attachDeleteBone(session);

@@ -116,12 +116,16 @@ export function selectionLabel(view: OverlayView): string {
 /** Fills `root` with the "View" checkboxes and the selection readout. */
 export function createViewToolbar(root: HTMLElement, view: OverlayView): void {
   const readout = el("span", { class: "selection", id: "selection", "aria-live": "polite" });
+  const inputs: [OverlayLayer, HTMLInputElement][] = [];
   const update = () => {
     readout.textContent = selectionLabel(view);
+    // Tools may turn layers on (the mesh tools show wireframes and weights).
+    for (const [layer, input] of inputs) input.checked = view.isShown(layer);
   };
   const toggles = LAYERS.map(({ layer, label, title }) => {
     const input = el("input", { type: "checkbox", "data-layer": layer, checked: view.isShown(layer) });
     input.addEventListener("change", () => view.setShown(layer, input.checked));
+    inputs.push([layer, input]);
     return el("label", { class: "toggle", title }, input, label);
   });
   root.append(el("span", { class: "toolbar-label" }, "View"), ...toggles, readout);

@@ -23,6 +23,9 @@ export class EditSession {
   private bonesCache: EditorBone[] | undefined;
   /** Show the setup pose (rigging) instead of the preview's animation. */
   private setup = false;
+  /** The selected slot's id (a slot row picked in the hierarchy), for the mesh tools. */
+  private slot: number | undefined;
+  private readonly slotListeners: (() => void)[] = [];
 
   constructor(
     private current: Editor,
@@ -65,6 +68,22 @@ export class EditSession {
   selectBone(id: number | undefined, additive = false): void {
     const bone = id === undefined ? undefined : this.boneById(id);
     this.view.select(bone?.index, additive);
+  }
+
+  /** The selected slot's id, if any (kept while bones are picked, e.g. to paint their weights). */
+  get selectedSlot(): number | undefined {
+    return this.slot;
+  }
+
+  selectSlot(id: number | undefined): void {
+    if (id === this.slot) return;
+    this.slot = id;
+    for (const listener of this.slotListeners) listener();
+  }
+
+  /** Calls `listener` when another slot (or none) is selected. */
+  onSlotSelect(listener: () => void): void {
+    this.slotListeners.push(listener);
   }
 
   onChange(listener: (change: SessionChange) => void): void {
@@ -128,6 +147,7 @@ export class EditSession {
       [],
     );
     this.refreshStage(true);
+    this.selectSlot(undefined);
     for (const listener of this.listeners) listener("reset");
   }
 
@@ -143,6 +163,10 @@ export class EditSession {
       );
     }
     this.refreshStage(change.sections.includes("images"));
+    // A slot that went away (deleted with its bone, undone) is no longer selected.
+    if (this.slot !== undefined && change.sections.includes("slots")) {
+      if (!this.current.slots().some((s) => s.id === this.slot)) this.selectSlot(undefined);
+    }
     for (const listener of this.listeners) listener(change);
   }
 

@@ -15,7 +15,13 @@ export interface ToolOptions {
 
 export function createToolStrip(bar: HTMLElement, canvas: HTMLCanvasElement, options: ToolOptions): void {
   const tools: { name: ToolName; key: string; label: string; title: string }[] = [
-    { name: "select", key: "V", label: "Select", title: "Select tool (V): click a bone to select it, Shift adds" },
+    {
+      name: "select",
+      key: "V",
+      label: "Select",
+      title:
+        "Select tool (V): click a bone to select it, Shift adds; on the setup pose drag a selected bone to move it (Shift: whole units), Ctrl+drag to rotate it (Shift: 15°)",
+    },
     { name: "bone", key: "B", label: "Bone", title: "Bone tool (B): drag to draw a bone from the selected one" },
   ];
   const buttons = tools.map((t) => {
