@@ -36,8 +36,8 @@ function sizeRows(root) {
   ];
   const rows = [];
   for (const [flavor, label] of [
-    ["webgpu", "default (WebGPU) build"],
-    ["webgl", "WebGL2 fallback"],
+    ["player-webgpu", "default (WebGPU) build"],
+    ["player-webgl", "WebGL2 fallback"],
   ]) {
     const dir = join(root, "web", "core", "dist", "wasm", flavor);
     const jsGz = gz(Buffer.concat([...playerJs, readFileSync(join(dir, "gelenk.js"))]));
@@ -45,7 +45,7 @@ function sizeRows(root) {
     rows.push([
       `player download, ${label}: JS + wasm`,
       `${kb(jsGz + wasmGz)} gz`,
-      `JS ${kb(jsGz)} + wasm ${kb(wasmGz)}; player + core dist JS, unminified${flavor === "webgpu" ? "; target < 120 KB" : ""}`,
+      `JS ${kb(jsGz)} + wasm ${kb(wasmGz)}; player + core dist JS, unminified${flavor === "player-webgpu" ? "; target < 120 KB" : ""}`,
     ]);
   }
   const single = join(root, "web", "player", "dist", "gelenk-player.iife.js");

@@ -10,10 +10,16 @@ export const root = join(dirname(fileURLToPath(import.meta.url)), "..");
 export const coreRs = join(root, "core-rs");
 export const cargoTarget = join(coreRs, "target");
 export const wasmTriple = "wasm32-unknown-unknown";
-/** The wasm builds: the default WebGPU one and the lazily loaded WebGL2 fallback. */
+/**
+ * The wasm builds: for the editor (with its document API, mesh tools and benchmarks) and
+ * for the player (loading and playing only), each as the default WebGPU build and the
+ * lazily loaded WebGL2 fallback.
+ */
 export const flavors = [
   { name: "webgpu", features: ["--features", "webgpu"] },
-  { name: "webgl", features: ["--no-default-features", "--features", "webgl"] },
+  { name: "webgl", features: ["--no-default-features", "--features", "webgl,editor"] },
+  { name: "player-webgpu", features: ["--no-default-features", "--features", "webgpu"] },
+  { name: "player-webgl", features: ["--no-default-features", "--features", "webgl"] },
 ];
 
 const cargoBin = join(process.env.CARGO_HOME ?? join(process.env.HOME ?? "/root", ".cargo"), "bin");
@@ -99,7 +105,7 @@ export function ensureSystemPackages() {
   });
 }
 
-/** Builds both wasm flavors into web/core/dist/wasm/<flavor>/ (optimized with wasm-opt). */
+/** Builds the wasm flavors into web/core/dist/wasm/<flavor>/ (optimized with wasm-opt). */
 export function buildWasm() {
   for (const flavor of flavors) {
     step(`building the wasm core (${flavor.name})`);

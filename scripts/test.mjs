@@ -30,6 +30,27 @@ const steps = [
         env: wasmEnv,
       }),
   ],
+  [
+    "cargo clippy (wasm, the player's build)",
+    () =>
+      run(
+        "cargo",
+        [
+          "clippy",
+          "-p",
+          "gelenk-wasm",
+          "--target",
+          wasmTriple,
+          "--no-default-features",
+          "--features",
+          "webgpu",
+          "--",
+          "-D",
+          "warnings",
+        ],
+        { cwd: coreRs, env: wasmEnv },
+      ),
+  ],
   ["cargo test", () => run("cargo", ["test", "--workspace"], { cwd: coreRs })],
   ["wasm build", buildWasm],
   ["TypeScript type check", buildTypeScript],

@@ -443,7 +443,7 @@ impl<'a> Validator<'a> {
                 DeformKey { time: k.time, offsets, curve: self.curve(&path, &k.curve) }
             })
             .collect();
-        out.sort_by(|a, b| a.time.total_cmp(&b.time));
+        sort_by_time(&mut out, |k| k.time);
         out
     }
 
@@ -659,7 +659,7 @@ impl<'a> Validator<'a> {
                 };
                 attachment.push(AttachmentKey { time: k.time, name });
             }
-            attachment.sort_by(|a, b| a.time.total_cmp(&b.time));
+            sort_by_time(&mut attachment, |k| k.time);
             let blur = self.value_keys(&format!("{path}.blur"), &t.blur);
             if let Some((i, k)) = blur.iter().enumerate().find(|(_, k)| k.value < 0.0) {
                 self.problem(format!("{path}.blur[{i}].value"), format!("{}; a blur radius is not negative", k.value));
@@ -690,7 +690,7 @@ impl<'a> Validator<'a> {
             });
             draw_order.push(DrawOrderKey { time: k.time, order });
         }
-        draw_order.sort_by(|a, b| a.time.total_cmp(&b.time));
+        sort_by_time(&mut draw_order, |k| k.time);
         let mut keyed_events = Vec::with_capacity(anim.events.len());
         for (i, k) in anim.events.iter().enumerate() {
             let path = format!("{base}.events[{i}]");
@@ -710,7 +710,7 @@ impl<'a> Validator<'a> {
                 string: k.string.clone().unwrap_or_else(|| def.string.clone()),
             });
         }
-        keyed_events.sort_by(|a, b| a.time.total_cmp(&b.time));
+        sort_by_time(&mut keyed_events, |k| k.time);
         let mut ik = Vec::with_capacity(anim.ik.len());
         for (name, keys) in &anim.ik {
             let path = format!("{base}.ik.{name}");
@@ -821,6 +821,23 @@ fn last_time<V>(keys: &[Key<V>]) -> f32 {
 
 /// Keys in time order; keys with equal times keep their file order.
 fn sorted<V>(mut keys: Vec<Key<V>>) -> Vec<Key<V>> {
-    keys.sort_by(|a, b| a.time.total_cmp(&b.time));
+    sort_by_time(&mut keys, |k| k.time);
     keys
+}
+
+/// Puts `items` in time order, keeping the file order of equal times. One sort of (time,
+/// index) pairs serves every kind of key: a sort per kind costs the wasm about 10 KB each.
+fn sort_by_time<T>(items: &mut Vec<T>, time: impl Fn(&T) -> f32) {
+    let times: Vec<f32> = items.iter().map(time).collect();
+    if times.windows(2).all(|w| w[0].total_cmp(&w[1]).is_le()) {
+        return;
+    }
+    let mut taken: Vec<Option<T>> = items.drain(..).map(Some).collect();
+    items.extend(time_order(&times).into_iter().filter_map(|i| taken.get_mut(i).and_then(Option::take)));
+}
+
+fn time_order(times: &[f32]) -> Vec<usize> {
+    let mut order: Vec<(f32, usize)> = times.iter().copied().zip(0..).collect();
+    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    order.into_iter().map(|(_, i)| i).collect()
 }

@@ -2,14 +2,18 @@
 //! (a loaded, immutable document), [`Character`] instances that play it, and (in the
 //! browser) a [`Gpu`] per page with a [`CanvasRenderer`] per canvas. Per-frame data
 //! stays in wasm memory and is read by pointer; only rarely-changing values (names,
-//! events, errors) cross as JS values.
+//! events, errors) cross as JS values. The `editor` feature adds the editor's document
+//! API, the mesh tools and the benchmarks; the player's builds leave it out.
 
+#[cfg(feature = "editor")]
 mod bench;
 #[cfg(target_arch = "wasm32")]
 mod canvas;
+#[cfg(feature = "editor")]
 mod edit;
 #[cfg(target_arch = "wasm32")]
 mod gpu;
+#[cfg(feature = "editor")]
 mod mesh;
 
 use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source, MAX_LAYERS};
@@ -18,9 +22,11 @@ use gelenk_pose::{content_bounds, find_source, pick_bone, pick_slot, pose_bounds
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
+#[cfg(feature = "editor")]
 pub use bench::{ClothBench, IkBench, SkinningBench};
 #[cfg(target_arch = "wasm32")]
 pub use canvas::CanvasRenderer;
+#[cfg(feature = "editor")]
 pub use edit::Editor;
 #[cfg(target_arch = "wasm32")]
 pub use gpu::Gpu;

@@ -1,5 +1,6 @@
-// The shape shared by both wasm builds (WebGPU and WebGL2): they export the same API,
-// so the WebGPU build's generated types describe either.
+// The shape shared by the wasm builds. The WebGPU and WebGL2 builds export the same API,
+// so the WebGPU editor build's generated types describe either; the player's builds
+// export the same minus the editor's parts.
 import type * as Wasm from "../dist/wasm/webgpu/gelenk.js";
 
 export type {
@@ -19,15 +20,39 @@ export type {
 /** "webgpu": the default build; "webgl": the WebGL2 fallback build. */
 export type Flavor = "webgpu" | "webgl";
 
-/** The API of a wasm build, without its module initialisers. */
-export type CoreApi = Omit<typeof Wasm, "default" | "initSync">;
+/**
+ * "player": loads and plays documents, what a page with players downloads; "editor": adds
+ * the editor's document API, the mesh tools and the benchmarks.
+ */
+export type Build = "player" | "editor";
+
+/** The API of an editor build, without its module initialisers. */
+export type EditorApi = Omit<typeof Wasm, "default" | "initSync">;
+
+/** What only the editor builds export. */
+export const EDITOR_ONLY = [
+  "Editor",
+  "generateMesh",
+  "generateMeshFromAlpha",
+  "autoWeights",
+  "IkBench",
+  "ClothBench",
+  "SkinningBench",
+] as const;
+
+/** The API of a player build. */
+export type PlayerApi = Omit<EditorApi, (typeof EDITOR_ONLY)[number]>;
 
 /** A loaded core: the wasm module's exports plus its memory, for zero-copy reads. */
-export interface Core {
+export interface Core<Api extends PlayerApi = PlayerApi> {
   readonly flavor: Flavor;
-  readonly wasm: CoreApi;
+  readonly build: Build;
+  readonly wasm: Api;
   readonly memory: WebAssembly.Memory;
 }
+
+/** A loaded editor build. */
+export type EditorCore = Core<EditorApi>;
 
 /**
  * The character's world transforms, viewed straight in wasm memory: 6 floats per bone

@@ -1,5 +1,5 @@
 // Browser entry: picks the wasm build the browser can draw with and loads it.
-import type { Core, CoreApi, Flavor, Gpu } from "./bindings.js";
+import type { Build, Core, EditorApi, EditorCore, Flavor, Gpu, PlayerApi } from "./bindings.js";
 
 export * from "./bindings.js";
 
@@ -14,41 +14,61 @@ export async function hasWebGpu(): Promise<boolean> {
   }
 }
 
-const loaded = new Map<Flavor, Promise<Core>>();
+const loaded = new Map<string, Promise<Core | EditorCore>>();
 /** The flavor picked for calls without one: the adapter is asked once per page. */
 let picked: Promise<Flavor> | undefined;
 
+function pick(flavor: Flavor | undefined): Promise<Flavor> {
+  if (flavor) return Promise.resolve(flavor);
+  picked ??= hasWebGpu().then((ok): Flavor => (ok ? "webgpu" : "webgl"));
+  return picked;
+}
+
 /**
- * Loads the core once per page. Without a flavor it takes WebGPU when the browser has
- * an adapter and otherwise the WebGL2 build, which is only downloaded in that case.
+ * Loads the player's core (loading and playing only) once per page. Without a flavor it
+ * takes WebGPU when the browser has an adapter and otherwise the WebGL2 build, which is
+ * only downloaded in that case.
  */
-export function loadCore(flavor?: Flavor): Promise<Core> {
-  let pick: Promise<Flavor>;
-  if (flavor) pick = Promise.resolve(flavor);
-  else {
-    picked ??= hasWebGpu().then((ok): Flavor => (ok ? "webgpu" : "webgl"));
-    pick = picked;
+export async function loadCore(flavor?: Flavor): Promise<Core> {
+  return load("player", await pick(flavor));
+}
+
+/** Loads the editor's core (the player's plus the editor's document API, mesh tools and benchmarks) once per page. */
+export async function loadEditorCore(flavor?: Flavor): Promise<EditorCore> {
+  return load("editor", await pick(flavor)) as Promise<EditorCore>;
+}
+
+function load(build: Build, flavor: Flavor): Promise<Core | EditorCore> {
+  const key = `${build}/${flavor}`;
+  let core = loaded.get(key);
+  if (!core) {
+    core = importBuild(build, flavor);
+    loaded.set(key, core);
   }
-  return pick.then((f) => {
-    let core = loaded.get(f);
-    if (!core) {
-      core = importFlavor(f);
-      loaded.set(f, core);
-    }
-    return core;
-  });
+  return core;
 }
 
-async function importFlavor(flavor: Flavor): Promise<Core> {
-  // Literal paths, so bundlers see both builds and emit each as its own chunk.
+async function importBuild(build: Build, flavor: Flavor): Promise<Core | EditorCore> {
+  // Literal paths, so bundlers see every build and emit each as its own chunk.
+  if (build === "editor") {
+    const module =
+      flavor === "webgpu"
+        ? await import("../dist/wasm/webgpu/gelenk.js")
+        : await import("../dist/wasm/webgl/gelenk.js");
+    const { memory } = await module.default();
+    const wasm: EditorApi = module;
+    return { flavor, build, wasm, memory };
+  }
   const module =
-    flavor === "webgpu" ? await import("../dist/wasm/webgpu/gelenk.js") : await import("../dist/wasm/webgl/gelenk.js");
+    flavor === "webgpu"
+      ? await import("../dist/wasm/player-webgpu/gelenk.js")
+      : await import("../dist/wasm/player-webgl/gelenk.js");
   const { memory } = await module.default();
-  const wasm: CoreApi = module;
-  return { flavor, wasm, memory };
+  const wasm: PlayerApi = module;
+  return { flavor, build, wasm, memory };
 }
 
-const gpus = new Map<Flavor, Promise<Gpu>>();
+const gpus = new Map<Core, Promise<Gpu>>();
 
 /**
  * The page's GPU for a core: one device (and one set of pipelines) per page and wasm
@@ -58,11 +78,11 @@ const gpus = new Map<Flavor, Promise<Gpu>>();
  * again.
  */
 export function sharedGpu(core: Core): Promise<Gpu> {
-  let gpu = gpus.get(core.flavor);
+  let gpu = gpus.get(core);
   if (!gpu) {
     gpu = core.wasm.Gpu.create();
-    gpus.set(core.flavor, gpu);
-    gpu.catch(() => gpus.delete(core.flavor));
+    gpus.set(core, gpu);
+    gpu.catch(() => gpus.delete(core));
   }
   return gpu;
 }

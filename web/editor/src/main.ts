@@ -2,7 +2,7 @@
 // project, the hierarchy and history on the left, the inspector and the mixer preview on
 // the right. The document and its undo history live in Rust (`Editor`, through
 // session.ts); selection, tools, panels and autosave are TypeScript session state.
-import type { CanvasRenderer, Editor } from "@gelenk/core";
+import { type CanvasRenderer, type Editor, loadEditorCore } from "@gelenk/core";
 import { Player } from "@gelenk/player";
 import { createAssets, type StatusBar } from "./assets.js";
 import { Autosave } from "./autosave.js";
@@ -61,9 +61,9 @@ async function fetchBytes(url: string): Promise<Uint8Array> {
 }
 
 async function start(): Promise<void> {
-  const [bytes, autosave] = await Promise.all([fetchBytes(DEMO_URL), Autosave.open()]);
-  const player = await Player.create(viewport, { data: bytes, background: "#2b2f37", padding: 32 });
-  const editor: Editor = player.core.wasm.Editor.load(bytes);
+  const [bytes, autosave, core] = await Promise.all([fetchBytes(DEMO_URL), Autosave.open(), loadEditorCore()]);
+  const player = await Player.create(viewport, { data: bytes, background: "#2b2f37", padding: 32, core });
+  const editor: Editor = core.wasm.Editor.load(bytes);
   const view = new OverlayView(rendererOf(player), player.project.boneNames());
   let preview: ReturnType<typeof createPreviewPanel>;
   const session = new EditSession(
@@ -173,8 +173,8 @@ async function start(): Promise<void> {
   const files = createProjectFiles(fileMenu, {
     session,
     status: statusBar,
-    load: (data) => player.core.wasm.Editor.load(data),
-    create: () => new player.core.wasm.Editor("untitled"),
+    load: (data) => core.wasm.Editor.load(data),
+    create: () => new core.wasm.Editor("untitled"),
     name: () => player.project.name,
     opened: () => camera.fit(),
     saved: (data, name) => void autosave.markSaved(data, name),
@@ -224,7 +224,7 @@ async function start(): Promise<void> {
   projectName.textContent = player.project.name;
   showStatus();
   await offerRestore(stage, autosave, (work) => {
-    session.replace(player.core.wasm.Editor.load(work.bytes));
+    session.replace(core.wasm.Editor.load(work.bytes));
   });
 }
 

@@ -1,5 +1,5 @@
 // Loading files: one Project per file shared by the players of a page (per wasm build).
-import type { Core, Flavor, Project } from "@gelenk/core";
+import type { Core, Project } from "@gelenk/core";
 import { toError } from "./events.js";
 
 /** A loaded project shared by the players of one file, freed with its last player. */
@@ -8,8 +8,8 @@ interface SharedProject {
   users: number;
 }
 
-/** Per wasm build: the projects in use, by URL or by the `data` array itself. */
-const projects = new Map<Flavor, Map<string | Uint8Array, SharedProject>>();
+/** Per loaded wasm build: the projects in use, by URL or by the `data` array itself. */
+const projects = new Map<Core, Map<string | Uint8Array, SharedProject>>();
 
 /**
  * The project of `src` or `data`, loaded once while players use it. The promise rejects
@@ -19,10 +19,10 @@ export function acquireProject(
   core: Core,
   source: { src?: string; data?: Uint8Array },
 ): { project: Promise<Project>; release: () => void } {
-  let byKey = projects.get(core.flavor);
+  let byKey = projects.get(core);
   if (!byKey) {
     byKey = new Map();
-    projects.set(core.flavor, byKey);
+    projects.set(core, byKey);
   }
   const { src, data } = source;
   // A worker has no document: its URLs are relative to the worker script.

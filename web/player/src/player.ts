@@ -51,6 +51,11 @@ export interface PlayerOptions {
   /** Force a wasm build ("webgpu" or "webgl"); default: WebGPU when available. */
   flavor?: Flavor;
   /**
+   * A core the page loaded itself (`loadCore`, or `loadEditorCore` for a page that also
+   * edits); default: the player's core of `flavor`, loaded once per page.
+   */
+  core?: Core;
+  /**
    * Default true: the canvas holds premultiplied colour, as the player draws end to end.
    * false asks for a straight-alpha canvas, which browsers do not offer (WebGPU canvases
    * are premultiplied or opaque): the player stays premultiplied and says so on `on("error")`.
@@ -180,7 +185,7 @@ export class Player<C extends PlayerCanvas = HTMLCanvasElement> {
     const speed = finite("speed", options.speed ?? 1);
     const padding = finite("padding", options.padding ?? 16);
     const dpr = finite("devicePixelRatio", options.devicePixelRatio ?? (globalThis.devicePixelRatio || 1));
-    const core = await loadCore(options.flavor);
+    const core = options.core ?? (await loadCore(options.flavor));
     if (isOffscreen(target) && core.flavor === "webgl") {
       throw new Error(
         "an OffscreenCanvas needs WebGPU, which this browser lacks (the WebGL2 fallback draws into page canvases only)",
