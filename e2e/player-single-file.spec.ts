@@ -1,6 +1,7 @@
 // The single-file build (web/player/dist/gelenk-player.iife.js, `npm run build`): a page
-// with nothing but `<script src=".../gelenk-player.iife.js">` and the element plays the
-// demo with WebGPU; `window.Gelenk.Player` works too; without WebGPU it reports why.
+// with nothing but `<script src=".../gelenk-player.iife.js">` and the element, under the
+// strict CSP `script-src 'self' 'wasm-unsafe-eval'`, plays the demo with WebGPU and breaks
+// no rule; `window.Gelenk.Player` works too; without WebGPU it reports why.
 import { existsSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import { expect, type Page, test } from "@playwright/test";
@@ -9,8 +10,10 @@ import { middleCoverage } from "./support";
 
 const script = fileURLToPath(new URL("../web/player/dist/gelenk-player.iife.js", import.meta.url));
 
+const CSP = "script-src 'self' 'wasm-unsafe-eval'";
 const PAGE = `<!doctype html>
 <meta charset="utf-8" />
+<meta http-equiv="Content-Security-Policy" content="${CSP}" />
 <script src="./gelenk-player.iife.js"></script>
 <gelenk-player id="hero" src="demo/hero.runtime.gelenk" animation="walk" background="#ffffff"
   style="width: 300px; height: 300px"></gelenk-player>
@@ -29,8 +32,12 @@ async function open(page: Page): Promise<{ problems: string[] }> {
   // The element's `error` events (they do not bubble: caught on the way down).
   await page.addInitScript(() => {
     const list: string[] = [];
-    (window as Window & { singleFileErrors?: string[] }).singleFileErrors = list;
+    const violations: string[] = [];
+    Object.assign(window, { singleFileErrors: list, cspViolations: violations });
     window.addEventListener("error", (e) => e instanceof CustomEvent && list.push(String(e.detail)), true);
+    document.addEventListener("securitypolicyviolation", (e) =>
+      violations.push(`${e.violatedDirective} ${e.blockedURI}`),
+    );
   });
   await page.goto("./single-file.html");
   return { problems };
@@ -45,6 +52,8 @@ test("a plain <script> tag plays the demo (WebGPU)", async ({ page }, testInfo) 
   const { problems } = await open(page);
   await page.waitForFunction(() => ((document.getElementById("hero") as Element | null)?.player?.frames ?? 0) > 3);
   expect(problems).toEqual([]);
+  expect(await page.evaluate(() => (window as Window & { cspViolations?: string[] }).cspViolations)).toEqual([]);
+  expect(await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute("content")).toBe(CSP);
   expect(await page.evaluate(() => (document.getElementById("hero") as Element).player?.backend)).toBe("WebGPU");
   const shot = PNG.sync.read(await page.locator("#hero").screenshot());
   expect(middleCoverage(shot)).toBeGreaterThan(0.3);
