@@ -96,6 +96,31 @@ pub enum WeightEdit {
     Prune { threshold: f32 },
 }
 
+/// Cloth parameters (see `docs/format.md`); `None` leaves one as it is.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ClothProps {
+    /// Units/s² (the default pulls down at 1000).
+    pub gravity: Option<[f32; 2]>,
+    /// Units/s² added to gravity.
+    pub wind: Option<[f32; 2]>,
+    /// Fraction of the velocity lost per second, 0–1.
+    pub damping: Option<f32>,
+    /// Relaxation sweeps per step, 1–64: more holds the links closer to their lengths (a
+    /// stiffer cloth).
+    pub iterations: Option<u32>,
+}
+
+/// A change to the pinned vertices of a slot's cloth; at least one vertex stays pinned.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PinEdit {
+    /// Pins these vertices too (a pin brush dab).
+    Pin(Vec<u32>),
+    /// Lets these vertices hang (an unpin brush dab).
+    Unpin(Vec<u32>),
+    /// Exactly these vertices are pinned.
+    Set(Vec<u32>),
+}
+
 /// What a rename applies to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Named {
@@ -195,6 +220,50 @@ pub enum Command {
         slot: SlotId,
         edit: WeightEdit,
     },
+    /// Simulates the slot's mesh as cloth with the default parameters, pinning `pins` (none
+    /// given: the vertices along the mesh's top, a tenth of its height, as the demo's cape).
+    AddCloth {
+        slot: SlotId,
+        pins: Option<Vec<u32>>,
+    },
+    /// The slot's mesh is no longer cloth.
+    RemoveCloth {
+        slot: SlotId,
+    },
+    SetCloth {
+        slot: SlotId,
+        props: ClothProps,
+    },
+    /// Pins or unpins vertices of the slot's cloth (a pin brush dab).
+    EditPins {
+        slot: SlotId,
+        edit: PinEdit,
+    },
+    /// Moves vertices of the slot's mesh by (dx, dy) world units in the setup pose (one
+    /// step of a drag); their UVs follow so the image does not stretch. With `uvs_only`
+    /// the positions stay and only the UVs move (the image slides under the vertices).
+    MoveVertices {
+        slot: SlotId,
+        vertices: Vec<u32>,
+        dx: f32,
+        dy: f32,
+        uvs_only: bool,
+    },
+    /// A vertex at the world point (x, y) (setup pose) inside the slot's mesh: its triangle
+    /// (or the edge it lies on) is split and the triangles around it are flipped towards
+    /// Delaunay; UV and weights are interpolated from its triangle. Creates the vertex's
+    /// index: the last, or on an outline edge its place in the outline (the first `hull`).
+    AddVertex {
+        slot: SlotId,
+        x: f32,
+        y: f32,
+    },
+    /// Removes vertices of the slot's mesh, each collapsed into a neighbour (along the
+    /// outline for an outline vertex) where that folds no triangle; cloth pins follow.
+    DeleteVertices {
+        slot: SlotId,
+        vertices: Vec<u32>,
+    },
 }
 
 impl Command {
@@ -218,6 +287,15 @@ impl Command {
             Command::EditWeights { edit: WeightEdit::Paint { .. }, .. } => "Paint weights".into(),
             Command::EditWeights { edit: WeightEdit::Normalize, .. } => "Normalize weights".into(),
             Command::EditWeights { edit: WeightEdit::Prune { .. }, .. } => "Prune weights".into(),
+            Command::AddCloth { .. } => "Add cloth".into(),
+            Command::RemoveCloth { .. } => "Remove cloth".into(),
+            Command::SetCloth { .. } => "Edit cloth".into(),
+            Command::EditPins { edit: PinEdit::Unpin(_), .. } => "Unpin vertices".into(),
+            Command::EditPins { .. } => "Pin vertices".into(),
+            Command::MoveVertices { uvs_only: true, .. } => "Move UVs".into(),
+            Command::MoveVertices { .. } => "Move vertices".into(),
+            Command::AddVertex { .. } => "Add vertex".into(),
+            Command::DeleteVertices { .. } => "Delete vertices".into(),
         }
     }
 }

@@ -5,6 +5,7 @@
 //! leaves a document that [`gelenk_model::Document::from_file`] accepts: the session
 //! validates after every command and keeps the validated [`Document`] for rendering.
 
+mod cloth;
 mod command;
 mod error;
 mod geometry;
@@ -14,8 +15,12 @@ mod mesh;
 pub mod names;
 mod ops;
 mod state;
+mod vertices;
 
-pub use command::{BoneProps, BrushMode, Command, MeshData, MeshParams, Named, Placement, SlotProps, WeightEdit};
+pub use cloth::ClothView;
+pub use command::{
+    BoneProps, BrushMode, ClothProps, Command, MeshData, MeshParams, Named, PinEdit, Placement, SlotProps, WeightEdit,
+};
 pub use error::EditError;
 pub use history::MAX_STEPS;
 pub use ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
@@ -304,6 +309,11 @@ impl EditSession {
     /// vertices at their setup-pose world positions.
     pub fn slot_mesh(&self, id: SlotId) -> Result<Option<MeshView>, EditError> {
         mesh::view(&self.state, &self.doc, id)
+    }
+
+    /// The cloth that simulates the mesh slot `id` shows, with every parameter filled in.
+    pub fn slot_cloth(&self, id: SlotId) -> Result<Option<ClothView>, EditError> {
+        cloth::view(&self.state, id)
     }
 
     pub fn bone_id(&self, name: &str) -> Option<BoneId> {

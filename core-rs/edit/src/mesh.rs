@@ -20,11 +20,11 @@ use gelenk_pose::Affine;
 
 /// Where the slot's shown attachment lives in the file.
 pub(crate) struct Target {
-    skin: usize,
-    slot: String,
-    name: String,
+    pub skin: usize,
+    pub slot: String,
+    pub name: String,
     /// The slot's bone (file index).
-    bone: usize,
+    pub bone: usize,
 }
 
 fn refused(message: String) -> EditError {
@@ -47,7 +47,7 @@ pub(crate) fn target(state: &State, slot: SlotId) -> Result<Target, EditError> {
     Ok(Target { skin, slot: s.name.clone(), name, bone })
 }
 
-fn attachment<'a>(state: &'a State, t: &Target) -> Result<&'a FileAttachment, EditError> {
+pub(crate) fn attachment<'a>(state: &'a State, t: &Target) -> Result<&'a FileAttachment, EditError> {
     state.file.skins[t.skin]
         .attachments
         .get(&t.slot)
@@ -55,7 +55,7 @@ fn attachment<'a>(state: &'a State, t: &Target) -> Result<&'a FileAttachment, Ed
         .ok_or_else(|| refused(format!("slot '{}' has no attachment named '{}'", t.slot, t.name)))
 }
 
-fn set_attachment(state: &mut State, t: &Target, value: FileAttachment) -> Result<(), EditError> {
+pub(crate) fn set_attachment(state: &mut State, t: &Target, value: FileAttachment) -> Result<(), EditError> {
     let a = state.file.skins[t.skin]
         .attachments
         .get_mut(&t.slot)
@@ -65,7 +65,7 @@ fn set_attachment(state: &mut State, t: &Target, value: FileAttachment) -> Resul
     Ok(())
 }
 
-fn mesh_of<'a>(state: &'a State, t: &Target) -> Result<&'a FileMesh, EditError> {
+pub(crate) fn mesh_of<'a>(state: &'a State, t: &Target) -> Result<&'a FileMesh, EditError> {
     match attachment(state, t)? {
         FileAttachment::Mesh(m) => Ok(m),
         FileAttachment::Region(_) => Err(refused(format!(
@@ -78,7 +78,7 @@ fn mesh_of<'a>(state: &'a State, t: &Target) -> Result<&'a FileMesh, EditError> 
 /// Refuses when an animation deforms the mesh (its keys hold one offset per vertex or per
 /// influence, so they would no longer fit) or, with `topology`, when cloth simulates it
 /// (its pins name vertices).
-fn check_free(state: &State, t: &Target, topology: bool) -> Result<(), EditError> {
+pub(crate) fn check_free(state: &State, t: &Target, topology: bool) -> Result<(), EditError> {
     for animation in &state.file.animations {
         if animation.deform.get(&t.slot).is_some_and(|m| m.contains_key(&t.name)) {
             return Err(refused(format!(
@@ -98,12 +98,12 @@ fn check_free(state: &State, t: &Target, topology: bool) -> Result<(), EditError
     Ok(())
 }
 
-fn world_at(world: &[Affine], index: usize) -> Affine {
+pub(crate) fn world_at(world: &[Affine], index: usize) -> Affine {
     world.get(index).copied().unwrap_or(Affine::IDENTITY)
 }
 
 /// The setup-pose world position of every vertex of a mesh.
-fn mesh_world(
+pub(crate) fn mesh_world(
     state: &State,
     world: &[Affine],
     slot_bone: &Affine,
@@ -137,7 +137,7 @@ fn mesh_world(
         .collect())
 }
 
-fn inverse(m: &Affine, what: &str, x: f32, y: f32) -> Result<[f32; 2], EditError> {
+pub(crate) fn inverse(m: &Affine, what: &str, x: f32, y: f32) -> Result<[f32; 2], EditError> {
     m.inverse_apply(x, y)
         .map(|(a, b)| [a, b])
         .filter(|p| p[0].is_finite() && p[1].is_finite())
@@ -162,7 +162,7 @@ fn region_placement(r: &FileRegion, doc: &Document) -> Result<Affine, EditError>
 
 /// The affine map from UV to `points` that fits them best (least squares): exact for a mesh
 /// generated from an image, whatever its placement.
-fn fit_placement(uvs: &[[f32; 2]], points: &[[f32; 2]]) -> Result<Affine, EditError> {
+pub(crate) fn fit_placement(uvs: &[[f32; 2]], points: &[[f32; 2]]) -> Result<Affine, EditError> {
     let mut m = [[0.0f64; 3]; 3];
     let mut rx = [0.0f64; 3];
     let mut ry = [0.0f64; 3];

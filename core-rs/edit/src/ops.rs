@@ -4,9 +4,9 @@
 use crate::command::{BoneProps, Command, Named, Placement, SlotProps};
 use crate::geometry::{local_from_world, setup_world, to_local_direction, to_local_point};
 use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
-use crate::mesh;
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
+use crate::{cloth, mesh, vertices};
 use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot};
 use gelenk_model::{Document, ImageAsset};
 use gelenk_pose::Affine;
@@ -29,7 +29,13 @@ pub(crate) fn sections(command: &Command) -> &'static [Section] {
         Command::MeshFromImage { .. }
         | Command::SetMesh { .. }
         | Command::AutoWeights { .. }
-        | Command::EditWeights { .. } => &[Skins],
+        | Command::EditWeights { .. }
+        | Command::MoveVertices { .. } => &[Skins],
+        Command::AddCloth { .. }
+        | Command::RemoveCloth { .. }
+        | Command::SetCloth { .. }
+        | Command::EditPins { .. } => &[Cloth],
+        Command::AddVertex { .. } | Command::DeleteVertices { .. } => &[Skins, Cloth],
     }
 }
 
@@ -68,6 +74,17 @@ pub(crate) fn run(state: &mut State, doc: &Document, command: Command) -> Result
         Command::SetMesh { slot, mesh } => mesh::set_mesh(state, doc, slot, mesh).map(|()| None),
         Command::AutoWeights { slot, bones } => mesh::auto_weights(state, doc, slot, &bones).map(|()| None),
         Command::EditWeights { slot, edit } => mesh::edit_weights(state, doc, slot, edit).map(|()| None),
+        Command::AddCloth { slot, pins } => cloth::add_cloth(state, doc, slot, pins).map(|()| None),
+        Command::RemoveCloth { slot } => cloth::remove_cloth(state, slot).map(|()| None),
+        Command::SetCloth { slot, props } => cloth::set_cloth(state, slot, &props).map(|()| None),
+        Command::EditPins { slot, edit } => cloth::edit_pins(state, slot, edit).map(|()| None),
+        Command::MoveVertices { slot, vertices, dx, dy, uvs_only } => {
+            vertices::move_vertices(state, doc, slot, &vertices, [dx, dy], uvs_only).map(|()| None)
+        }
+        Command::AddVertex { slot, x, y } => vertices::add_vertex(state, doc, slot, [x, y]).map(Some),
+        Command::DeleteVertices { slot, vertices } => {
+            vertices::delete_vertices(state, doc, slot, &vertices).map(|()| None)
+        }
     }
 }
 

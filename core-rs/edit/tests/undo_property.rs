@@ -7,8 +7,8 @@ mod common;
 
 use common::{arm, assert_loads, png};
 use gelenk_edit::{
-    BoneId, BoneProps, BrushMode, Command, EditSession, IkId, ImageId, MeshData, MeshParams, Named, Placement, SlotId,
-    SlotProps, WeightEdit,
+    BoneId, BoneProps, BrushMode, ClothProps, Command, EditSession, IkId, ImageId, MeshData, MeshParams, Named,
+    PinEdit, Placement, SlotId, SlotProps, WeightEdit,
 };
 use gelenk_model::file::{BlendMode, IkBend, IkKind};
 use proptest::prelude::*;
@@ -36,6 +36,13 @@ enum Op {
     Paint { slot: u8, bone: u8, mode: u8, strength: f32, vertex: u8, falloff: f32 },
     Normalize { slot: u8 },
     Prune { slot: u8, threshold: f32 },
+    AddCloth { slot: u8, pins: u8 },
+    RemoveCloth { slot: u8 },
+    SetCloth { slot: u8, field: u8, value: f32 },
+    Pins { slot: u8, mode: u8, vertex: u8 },
+    MoveVertices { slot: u8, vertex: u8, dx: f32, dy: f32, uvs: bool },
+    AddVertex { slot: u8, triangle: u8, inside: bool },
+    DeleteVertices { slot: u8, vertex: u8, two: bool },
     Begin,
     Commit,
     Cancel,
@@ -78,6 +85,19 @@ fn op() -> impl Strategy<Value = Op> {
         sel().prop_map(|slot| Op::Normalize { slot }),
         (sel(), prop_oneof![0.0f32..0.5, Just(f32::INFINITY)])
             .prop_map(|(slot, threshold)| Op::Prune { slot, threshold }),
+        (sel(), sel()).prop_map(|(slot, pins)| Op::AddCloth { slot, pins }),
+        sel().prop_map(|slot| Op::RemoveCloth { slot }),
+        (sel(), sel(), number()).prop_map(|(slot, field, value)| Op::SetCloth { slot, field, value }),
+        (sel(), sel(), sel()).prop_map(|(slot, mode, vertex)| Op::Pins { slot, mode, vertex }),
+        (sel(), sel(), number(), number(), any::<bool>()).prop_map(|(slot, vertex, dx, dy, uvs)| Op::MoveVertices {
+            slot,
+            vertex,
+            dx,
+            dy,
+            uvs
+        }),
+        (sel(), sel(), any::<bool>()).prop_map(|(slot, triangle, inside)| Op::AddVertex { slot, triangle, inside }),
+        (sel(), sel(), any::<bool>()).prop_map(|(slot, vertex, two)| Op::DeleteVertices { slot, vertex, two }),
         Just(Op::Begin),
         Just(Op::Commit),
         Just(Op::Cancel),
@@ -216,6 +236,58 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
         }
         Op::Prune { slot, threshold } => {
             Command::EditWeights { slot: SlotId(pick(&slots, slot)), edit: WeightEdit::Prune { threshold } }
+        }
+        Op::AddCloth { slot, pins } => Command::AddCloth {
+            slot: SlotId(pick(&slots, slot)),
+            pins: (pins % 3 != 0).then(|| vec![u32::from(pins % 4), u32::from(pins / 4 % 3)]),
+        },
+        Op::RemoveCloth { slot } => Command::RemoveCloth { slot: SlotId(pick(&slots, slot)) },
+        Op::SetCloth { slot, field, value } => {
+            let mut props = ClothProps::default();
+            match field % 4 {
+                0 => props.gravity = Some([value, -1000.0]),
+                1 => props.wind = Some([value, value / 2.0]),
+                2 => props.damping = Some(value / 200.0),
+                _ => props.iterations = Some(u32::from(field / 4 % 70)),
+            }
+            Command::SetCloth { slot: SlotId(pick(&slots, slot)), props }
+        }
+        Op::Pins { slot, mode, vertex } => {
+            let list = vec![u32::from(vertex % 9), u32::from(vertex / 9 % 9)];
+            let edit = match mode % 3 {
+                0 => PinEdit::Pin(list),
+                1 => PinEdit::Unpin(list),
+                _ => PinEdit::Set(list),
+            };
+            Command::EditPins { slot: SlotId(pick(&slots, slot)), edit }
+        }
+        Op::MoveVertices { slot, vertex, dx, dy, uvs } => Command::MoveVertices {
+            slot: SlotId(pick(&slots, slot)),
+            vertices: vec![u32::from(vertex % 5), u32::from(vertex / 5 % 5)],
+            dx: dx / 10.0,
+            dy: dy / 10.0,
+            uvs_only: uvs,
+        },
+        Op::AddVertex { slot, triangle, inside } => {
+            let slot = SlotId(pick(&slots, slot));
+            // Inside: a triangle's centroid; else a point off to the side.
+            let at = s.slot_mesh(slot).ok().flatten().and_then(|m| {
+                let t = *m.triangles.get(triangle as usize % m.triangles.len().max(1))?;
+                let [a, b, c] = t.map(|v| m.vertices[v as usize]);
+                Some([(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0])
+            });
+            let [x, y] = match at {
+                Some(p) if inside => p,
+                _ => [f32::from(triangle) * 3.0 - 300.0, 500.0],
+            };
+            Command::AddVertex { slot, x, y }
+        }
+        Op::DeleteVertices { slot, vertex, two } => {
+            let mut vertices = vec![u32::from(vertex % 6)];
+            if two {
+                vertices.push(u32::from(vertex / 6 % 6));
+            }
+            Command::DeleteVertices { slot: SlotId(pick(&slots, slot)), vertices }
         }
         Op::Begin => return s.begin("drag"),
         Op::Commit => return s.commit().map(|_| ()),

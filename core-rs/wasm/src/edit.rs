@@ -8,8 +8,8 @@
 use crate::{Character, Project};
 use gelenk_edit::names::{name_of, parse};
 use gelenk_edit::{
-    BoneId, BoneProps, BrushMode, ChangeSet, Command, EditError, EditSession, IkId, ImageId, MeshData, MeshParams,
-    Named, Placement, SlotId, SlotProps, WeightEdit,
+    BoneId, BoneProps, BrushMode, ChangeSet, ClothProps, Command, EditError, EditSession, IkId, ImageId, MeshData,
+    MeshParams, Named, PinEdit, Placement, SlotId, SlotProps, WeightEdit,
 };
 use gelenk_pose::Instance;
 use js_sys::{Array, Object, Reflect};
@@ -72,6 +72,17 @@ export interface EditorMesh {
   /** The ids of the bones that move it, in order of first use. */
   bones: number[];
 }
+/** The cloth simulating the mesh a slot shows, every parameter filled in. */
+export interface EditorCloth {
+  name: string;
+  attachment: string;
+  /** Pinned vertex indices, ascending. */
+  pins: Uint32Array;
+  gravity: [number, number];
+  wind: [number, number];
+  damping: number;
+  iterations: number;
+}
 /** Every step's label, oldest first; `position` of them are applied, the rest can be redone. */
 export interface EditorHistory { labels: string[]; position: number; open?: string; }
 "#;
@@ -92,6 +103,8 @@ extern "C" {
     pub type EditorHistory;
     #[wasm_bindgen(typescript_type = "EditorMesh | undefined")]
     pub type EditorMeshOrNone;
+    #[wasm_bindgen(typescript_type = "EditorCloth | undefined")]
+    pub type EditorClothOrNone;
 }
 
 fn js_err(e: EditError) -> JsError {
@@ -488,6 +501,104 @@ impl Editor {
                 vec![if own == Some(BoneId(bone)) { 1.0 } else { 0.0 }; mesh.vertices.len()]
             }
         })
+    }
+
+    // --- mesh vertices ---
+
+    /// Moves vertices of the slot's mesh by (dx, dy) world units (setup pose); their UVs
+    /// follow (the image stays put), or with `uvsOnly` only the UVs move. Send each step of
+    /// a drag inside `begin`/`commit`.
+    #[wasm_bindgen(js_name = moveVertices)]
+    pub fn move_vertices(
+        &mut self,
+        slot: u32,
+        vertices: Vec<u32>,
+        dx: f32,
+        dy: f32,
+        uvs_only: bool,
+    ) -> Result<EditorChange, JsError> {
+        self.run(Command::MoveVertices { slot: SlotId(slot), vertices, dx, dy, uvs_only })
+    }
+
+    /// A vertex at the world point (x, y) inside the slot's mesh (its triangle or edge is
+    /// split; UV and weights interpolated); `created` is its index.
+    #[wasm_bindgen(js_name = addVertex)]
+    pub fn add_vertex(&mut self, slot: u32, x: f32, y: f32) -> Result<EditorChange, JsError> {
+        self.run(Command::AddVertex { slot: SlotId(slot), x, y })
+    }
+
+    /// Removes vertices of the slot's mesh (each collapsed into a neighbour).
+    #[wasm_bindgen(js_name = deleteVertices)]
+    pub fn delete_vertices(&mut self, slot: u32, vertices: Vec<u32>) -> Result<EditorChange, JsError> {
+        self.run(Command::DeleteVertices { slot: SlotId(slot), vertices })
+    }
+
+    // --- cloth ---
+
+    /// Simulates the slot's mesh as cloth with the default parameters, pinning `pins`
+    /// (undefined: the vertices along the mesh's top).
+    #[wasm_bindgen(js_name = addCloth)]
+    pub fn add_cloth(&mut self, slot: u32, pins: Option<Vec<u32>>) -> Result<EditorChange, JsError> {
+        self.run(Command::AddCloth { slot: SlotId(slot), pins })
+    }
+
+    #[wasm_bindgen(js_name = removeCloth)]
+    pub fn remove_cloth(&mut self, slot: u32) -> Result<EditorChange, JsError> {
+        self.run(Command::RemoveCloth { slot: SlotId(slot) })
+    }
+
+    /// Sets one parameter of the slot's cloth: "gravityX", "gravityY", "windX", "windY",
+    /// "damping" (0–1) or "iterations" (1–64, a whole number).
+    #[wasm_bindgen(js_name = setCloth)]
+    pub fn set_cloth(&mut self, slot: u32, property: &str, value: f32) -> Result<EditorChange, JsError> {
+        let cloth = self.session.slot_cloth(SlotId(slot)).map_err(js_err)?;
+        let Some(cloth) = cloth else {
+            return Err(JsError::new("the slot's mesh is not cloth; add cloth first"));
+        };
+        let mut props = ClothProps::default();
+        match property {
+            "gravityX" => props.gravity = Some([value, cloth.gravity[1]]),
+            "gravityY" => props.gravity = Some([cloth.gravity[0], value]),
+            "windX" => props.wind = Some([value, cloth.wind[1]]),
+            "windY" => props.wind = Some([cloth.wind[0], value]),
+            "damping" => props.damping = Some(value),
+            "iterations" => {
+                if !value.is_finite() || value.fract() != 0.0 || !(0.0..=1e6).contains(&value) {
+                    return Err(JsError::new(&format!("cloth iterations are a whole number 1 to 64, got {value}")));
+                }
+                props.iterations = Some(value as u32);
+            }
+            other => return Err(JsError::new(&format!("cloth has no property '{other}'"))),
+        }
+        self.run(Command::SetCloth { slot: SlotId(slot), props })
+    }
+
+    /// Pins (`pin`) or unpins vertices of the slot's cloth: one pin brush dab.
+    #[wasm_bindgen(js_name = pinVertices)]
+    pub fn pin_vertices(&mut self, slot: u32, vertices: Vec<u32>, pin: bool) -> Result<EditorChange, JsError> {
+        let edit = if pin { PinEdit::Pin(vertices) } else { PinEdit::Unpin(vertices) };
+        self.run(Command::EditPins { slot: SlotId(slot), edit })
+    }
+
+    /// The cloth simulating the mesh the slot shows; undefined when it is not cloth.
+    #[wasm_bindgen(js_name = slotCloth)]
+    pub fn slot_cloth(&self, slot: u32) -> Result<EditorClothOrNone, JsError> {
+        let Some(c) = self.session.slot_cloth(SlotId(slot)).map_err(js_err)? else {
+            return Ok(JsValue::UNDEFINED.unchecked_into());
+        };
+        let pair = |p: [f32; 2]| -> JsValue {
+            [p[0], p[1]].iter().map(|&v| JsValue::from_f64(f64::from(v))).collect::<Array>().into()
+        };
+        Ok(JsValue::from(object(&[
+            ("name", c.name.as_str().into()),
+            ("attachment", c.attachment.as_str().into()),
+            ("pins", js_sys::Uint32Array::from(&c.pins[..]).into()),
+            ("gravity", pair(c.gravity)),
+            ("wind", pair(c.wind)),
+            ("damping", f64::from(c.damping).into()),
+            ("iterations", f64::from(c.iterations).into()),
+        ]))
+        .unchecked_into())
     }
 
     // --- history ---

@@ -2,14 +2,52 @@
 // Click selects (Shift adds; a slot row selects the slot, for its mesh in the inspector,
 // and its bone), double-click or F2 renames in place, dragging a bone onto another makes
 // it that bone's child (keeping where it is), the caret folds a branch.
+// Each row has an eye and a lock toggle (editor view state, as Spine's: no undo step): a
+// hidden bone hides its slots and every bone below it, a locked one cannot be picked in
+// the viewport. Dragging a slot row onto another moves it there in the draw order.
 // Names are always set as text, never parsed as HTML.
 import type { EditorBone, EditorSlot } from "@gelenk/core";
 import { el } from "./dom.js";
 import type { OverlayView } from "./overlays.js";
-import type { EditSession } from "./session.js";
+import type { EditSession, ViewKind } from "./session.js";
 
 /** The drag payload of a bone row: the bone's id. */
 const BONE_TYPE = "application/x-gelenk-bone";
+/** The drag payload of a slot row: the slot's id. */
+const SLOT_TYPE = "application/x-gelenk-slot";
+
+/** The eye and lock buttons of a row. */
+function viewToggles(session: EditSession, kind: ViewKind, id: number, name: string): HTMLElement {
+  const button = (what: "hide" | "lock", title: string) => {
+    const b = el("button", {
+      type: "button",
+      class: `tree-toggle tree-${what}`,
+      "data-toggle": what,
+      "aria-pressed": "false",
+      "aria-label": `${what === "hide" ? "Hide" : "Lock"} ${name}`,
+      title,
+    });
+    b.addEventListener("click", (event) => {
+      event.stopPropagation();
+      const on = b.getAttribute("aria-pressed") !== "true";
+      if (what === "hide") session.setHidden(kind, id, on);
+      else session.setLocked(kind, id, on);
+    });
+    // Neither the row's rename nor its keys act on the toggle.
+    b.addEventListener("dblclick", (event) => event.stopPropagation());
+    b.addEventListener("keydown", (event) => {
+      if (event.key === "Enter" || event.key === " " || event.key === "F2") event.stopPropagation();
+    });
+    return b;
+  };
+  const what = kind === "bones" ? "bone (its slots and the bones below it)" : "slot";
+  return el(
+    "span",
+    { class: "tree-toggles" },
+    button("hide", `Hide this ${what} in the viewport (view only, not saved or undone)`),
+    button("lock", `Lock this ${what}: the viewport does not pick it (view only)`),
+  );
+}
 
 export function createHierarchy(root: HTMLElement, session: EditSession, view: OverlayView): void {
   const tree = el("ul", { class: "tree", role: "tree", "aria-label": "Bones and slots", id: "hierarchy-tree" });
@@ -22,6 +60,8 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
   const slotRows = new Map<number, HTMLElement>();
   /** The bone being dragged onto a new parent (dragover cannot read the drag's data). */
   let dragged: number | undefined;
+  /** The slot being dragged to another place in the draw order. */
+  let draggedSlot: number | undefined;
   const clearDropMark = () => {
     for (const r of tree.querySelectorAll(".drop-into")) r.classList.remove("drop-into");
   };
@@ -76,6 +116,7 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         caret,
         el("span", { class: "tree-icon bone-icon", "aria-hidden": "true" }),
         name,
+        viewToggles(session, "bones", bone.id, bone.name),
       );
       row.addEventListener("click", (event) => session.selectBone(bone.id, event.shiftKey));
       row.draggable = true;
@@ -105,9 +146,17 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         // Refused moves (into its own descendant) say why in the status bar.
         session.run((e) => e.reparent(moving, bone.id));
       });
-      row.addEventListener("dblclick", () => startRename(row, name, bone));
+      const rename = () =>
+        startRename(
+          row,
+          name,
+          bone.name,
+          (value) => session.run((e) => e.renameBone(bone.id, value)),
+          () => rows.get(bone.id)?.focus(),
+        );
+      row.addEventListener("dblclick", rename);
       row.addEventListener("keydown", (event) => {
-        if (event.key === "F2") startRename(row, name, bone);
+        if (event.key === "F2") rename();
         else if (event.key === "Enter" || event.key === " ") {
           event.preventDefault();
           session.selectBone(bone.id, event.shiftKey);
@@ -139,7 +188,40 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         el("span", { class: "tree-icon slot-icon", "aria-hidden": "true" }),
         name,
         detail,
+        viewToggles(session, "slots", slot.id, slot.name),
       );
+      // Drop a slot on another: it takes that slot's place in the draw order (one undo step).
+      row.draggable = true;
+      row.addEventListener("dragstart", (event) => {
+        draggedSlot = slot.id;
+        event.dataTransfer?.setData(SLOT_TYPE, String(slot.id));
+        if (event.dataTransfer) event.dataTransfer.effectAllowed = "move";
+      });
+      row.addEventListener("dragend", () => {
+        draggedSlot = undefined;
+        clearDropMark();
+      });
+      row.addEventListener("dragover", (event) => {
+        if (draggedSlot === undefined || draggedSlot === slot.id) return;
+        event.preventDefault();
+        if (event.dataTransfer) event.dataTransfer.dropEffect = "move";
+        clearDropMark();
+        row.classList.add("drop-into");
+      });
+      row.addEventListener("dragleave", () => row.classList.remove("drop-into"));
+      row.addEventListener("drop", (event) => {
+        const moving = draggedSlot;
+        draggedSlot = undefined;
+        clearDropMark();
+        if (moving === undefined || moving === slot.id) return;
+        event.preventDefault();
+        const index = session.editor.slots().findIndex((s) => s.id === slot.id);
+        if (index < 0) return;
+        const name = session.editor.slots().find((s) => s.id === moving)?.name ?? "slot";
+        session.begin(`Move ${name} in the draw order`);
+        session.run((e) => e.moveSlot(moving, index));
+        session.commit();
+      });
       // Clicking a slot selects it (for its mesh and weights in the inspector) and its bone;
       // clicking the selected slot again lets it go.
       const pick = () => {
@@ -148,8 +230,18 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         if (!again) session.selectBone(slot.bone);
       };
       row.addEventListener("click", pick);
+      const rename = () =>
+        startRename(
+          row,
+          name,
+          slot.name,
+          (value) => session.run((e) => e.renameSlot(slot.id, value)),
+          () => slotRows.get(slot.id)?.focus(),
+        );
+      row.addEventListener("dblclick", rename);
       row.addEventListener("keydown", (event) => {
-        if (event.key === "Enter" || event.key === " ") {
+        if (event.key === "F2") rename();
+        else if (event.key === "Enter" || event.key === " ") {
           event.preventDefault();
           pick();
         } else if (event.key === "ArrowDown" || event.key === "ArrowUp") {
@@ -163,13 +255,20 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
     };
     tree.replaceChildren(...(children.get(undefined) ?? []).map((b) => item(b, 0)));
     mark();
+    markToggles();
   };
 
-  const startRename = (row: HTMLElement, name: HTMLElement, bone: EditorBone) => {
+  const startRename = (
+    row: HTMLElement,
+    name: HTMLElement,
+    current: string,
+    apply: (value: string) => void,
+    refocus: () => void,
+  ) => {
     if (renaming) return;
     renaming = true;
     const input = el("input", { type: "text", class: "tree-rename", "aria-label": "New name", spellcheck: "false" });
-    input.value = bone.name;
+    input.value = current;
     name.replaceWith(input);
     input.focus();
     input.select();
@@ -180,10 +279,10 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
       renaming = false;
       const value = input.value;
       input.replaceWith(name);
-      if (accept && value !== bone.name) session.run((e) => e.renameBone(bone.id, value));
+      if (accept && value !== current) apply(value);
       signature = "";
       build();
-      rows.get(bone.id)?.focus();
+      refocus();
     };
     input.addEventListener("keydown", (event) => {
       event.stopPropagation();
@@ -212,10 +311,27 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
     }
   };
 
+  /** Shows the eye and lock toggles' state; a row hidden or locked through its bone is dimmed. */
+  const markToggles = () => {
+    const slots = new Map(session.editor.slots().map((s) => [s.id, s]));
+    const show = (row: HTMLElement, kind: ViewKind, id: number, hidden: boolean, locked: boolean) => {
+      row.querySelector(".tree-hide")?.setAttribute("aria-pressed", String(session.isHidden(kind, id)));
+      row.querySelector(".tree-lock")?.setAttribute("aria-pressed", String(session.isLocked(kind, id)));
+      row.classList.toggle("view-hidden", hidden);
+      row.classList.toggle("view-locked", locked);
+    };
+    for (const [id, row] of rows) show(row, "bones", id, session.boneHidden(id), session.boneLocked(id));
+    for (const [id, row] of slotRows) {
+      const slot = slots.get(id);
+      if (slot) show(row, "slots", id, session.slotHidden(slot), session.slotLocked(slot));
+    }
+  };
+
   session.onChange((change) => {
     if (change === "reset" || change.sections.some((s) => s === "bones" || s === "slots")) build();
   });
   view.onChange(mark);
   session.onSlotSelect(mark);
+  session.onViewStateChange(markToggles);
   build();
 }

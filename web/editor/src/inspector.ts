@@ -1,11 +1,13 @@
 // The inspector: the selected bone's name and setup-pose properties as fields. Dragging
 // a label scrubs (one undo step per drag); typing commits on Enter or when leaving. Below,
-// for a slot selected in the hierarchy, its mesh and weights (mesh-panel.ts).
+// for a slot selected in the hierarchy, its properties (slot-panel.ts) and its mesh and
+// weights (mesh-panel.ts).
 import type { EditorBone } from "@gelenk/core";
 import { el } from "./dom.js";
 import { createMeshPanel, type MeshPanelOptions } from "./mesh-panel.js";
 import { numberField } from "./number-field.js";
 import type { EditSession } from "./session.js";
+import { createSlotPanel } from "./slot-panel.js";
 
 type NumericProperty = "x" | "y" | "rotation" | "scaleX" | "scaleY" | "shearX" | "shearY" | "length";
 type Inherit = EditorBone["inherit"];
@@ -118,7 +120,9 @@ export function createInspector(
   );
   const empty = el("p", { class: "hint" }, "Select a bone in the hierarchy or the viewport.");
   root.append(heading, empty, body);
-  // The selected slot's mesh and weights, below the bone.
+  // The skin shown and the selected slot's properties and draw order (slot-panel.ts), then
+  // its mesh and weights, below the bone.
+  createSlotPanel(root, session);
   if (mesh) createMeshPanel(root, session, mesh);
 
   const update = () => {

@@ -7,25 +7,32 @@ import { Player } from "@gelenk/player";
 import { createAssets, type StatusBar } from "./assets.js";
 import { Autosave } from "./autosave.js";
 import { attachBoneTool } from "./bone-tool.js";
+import { attachBoxSelect } from "./box-select.js";
 import { Camera } from "./camera.js";
+import { createClothPanel } from "./cloth-panel.js";
 import { createConstraintsPanel } from "./constraints-panel.js";
 import { attachDeleteBone } from "./delete-bone.js";
 import { el } from "./dom.js";
+import { attachGizmo } from "./gizmo.js";
 import { attachGrid } from "./grid.js";
 import { createHelp } from "./help.js";
 import { createHierarchy } from "./hierarchy.js";
 import { attachUndoKeys, createHistoryPanel, undoButtons } from "./history.js";
 import { createInspector } from "./inspector.js";
+import { mirrorBones } from "./mirror.js";
 import { attachNavigation } from "./navigate.js";
 import { createViewToolbar, OverlayView } from "./overlays.js";
+import { attachPinBrush } from "./pin-brush.js";
 import { createPreviewPanel, modeLabel } from "./preview-panel.js";
 import { createProjectFiles, isProjectFile } from "./project-file.js";
 import { attachReachTool } from "./reach-tool.js";
 import { offerRestore } from "./restore.js";
 import { attachSelectTool } from "./select-tool.js";
 import { EditSession } from "./session.js";
+import { attachSplitters } from "./splitters.js";
 import { createToolStrip, createViewCorner } from "./tools.js";
 import { attachTransformTool } from "./transform-tool.js";
+import { attachVertexTool, vertexControls } from "./vertex-tool.js";
 import { attachWeightBrush } from "./weight-brush.js";
 
 const DEMO_URL = "demo/hero.gelenk";
@@ -61,6 +68,8 @@ async function fetchBytes(url: string): Promise<Uint8Array> {
 }
 
 async function start(): Promise<void> {
+  // The sidebars' widths first, so the viewport is laid out once.
+  attachSplitters(document.querySelector(".workspace") as HTMLElement);
   const [bytes, autosave, core] = await Promise.all([fetchBytes(DEMO_URL), Autosave.open(), loadEditorCore()]);
   const player = await Player.create(viewport, { data: bytes, background: "#2b2f37", padding: 32, core });
   const editor: Editor = core.wasm.Editor.load(bytes);
@@ -109,6 +118,8 @@ async function start(): Promise<void> {
   const brush = attachWeightBrush(stage, viewport, player, session, {
     spaceHeld: () => nav.spaceHeld,
     onActivate: () => {
+      pinBrush.setActive(false);
+      vertexTool.setActive(false);
       document.getElementById("tool-select")?.click();
       if (!session.setupMode) setup.click();
       view.setShown("meshes", true);
@@ -116,11 +127,50 @@ async function start(): Promise<void> {
     },
     error: (text) => statusBar.error(text),
   });
+  // The pin brush (cloth-panel.ts) and the vertex tool (the Mesh section) work on the setup
+  // pose too, one of the three brushes at a time.
+  const pinBrush = attachPinBrush(stage, viewport, player, session, {
+    spaceHeld: () => nav.spaceHeld,
+    onActivate: () => {
+      brush.setActive(false);
+      vertexTool.setActive(false);
+      document.getElementById("tool-select")?.click();
+      if (!session.setupMode) setup.click();
+      view.setShown("cloth", true);
+    },
+    error: (text) => statusBar.error(text),
+  });
+  const vertexTool = attachVertexTool(stage, viewport, player, session, {
+    spaceHeld: () => nav.spaceHeld,
+    onActivate: () => {
+      brush.setActive(false);
+      pinBrush.setActive(false);
+      document.getElementById("tool-select")?.click();
+      if (!session.setupMode) setup.click();
+      view.setShown("meshes", true);
+    },
+    error: (text) => statusBar.error(text),
+  });
   const reach = attachReachTool(viewport, player);
-  attachSelectTool(viewport, player, view, reach);
-  // Dragging a selected bone on the setup pose moves (Ctrl: rotates) it; before the reach
-  // and select tools see the press.
+  attachSelectTool(viewport, player, view, reach, (index) => {
+    const bone = session.bones()[index];
+    return bone !== undefined && session.boneLocked(bone.id);
+  });
+  // Drags that start on empty space draw a selection box (after the reach tool's press).
+  attachBoxSelect(viewport, player, session, view, reach, { enabled: () => !boneTool.active && !brush.active });
+  // The primary selected bone's move, rotate and scale handles on the setup pose.
+  const transforming = () =>
+    !boneTool.active &&
+    !brush.active &&
+    !pinBrush.active &&
+    !vertexTool.active &&
+    session.setupMode &&
+    view.isShown("bones");
+  const gizmo = attachGizmo(viewport, player, session, view, { enabled: transforming });
+  // Dragging a selected bone (or a gizmo handle) on the setup pose moves (Ctrl: rotates) it;
+  // before the reach and select tools see the press.
   attachTransformTool(stage, viewport, player, session, view, {
+    gizmo,
     enabled: () => !boneTool.active && session.setupMode && view.isShown("bones"),
     spaceHeld: () => nav.spaceHeld,
   });
@@ -129,7 +179,9 @@ async function start(): Promise<void> {
     view,
     brush,
     show: (layer) => view.setShown(layer, true),
+    extra: [vertexControls(vertexTool)],
   });
+  createClothPanel(inspectorPanel, session, { player, brush: pinBrush, show: (layer) => view.setShown(layer, true) });
   createConstraintsPanel(constraintsPanel, session, view, statusBar);
   createHistoryPanel(historyPanel, session);
   attachUndoKeys(session);
@@ -181,6 +233,18 @@ async function start(): Promise<void> {
   });
   createToolStrip(viewportBar, viewport, {
     bone: boneTool,
+    mirror: () => {
+      const ids = view.selection.flatMap((i) => session.bones()[i]?.id ?? []);
+      if (ids.length === 0) {
+        statusBar.error("Mirror: select the bones to mirror first");
+        return;
+      }
+      const done = mirrorBones(session, ids);
+      if (!done) return;
+      done.created.forEach((id, i) => session.selectBone(id, i > 0));
+      const names = done.names.map(([from, to]) => `${from} → ${to}`).join(", ");
+      statusBar.info(`Mirrored ${names} (bones only: slots are not copied)`);
+    },
     // Bones are drawn on the setup pose, with the skeleton shown.
     onBoneTool: () => {
       if (!session.setupMode) setup.click();

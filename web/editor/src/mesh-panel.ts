@@ -14,6 +14,8 @@ export interface MeshPanelOptions {
   brush: WeightBrush;
   /** Turns an overlay layer on (the wireframe while meshing, the heat map for weights). */
   show(layer: OverlayLayer): void;
+  /** More controls for a mesh, above the weights (the vertex tool's, vertex-tool.ts). */
+  extra?: HTMLElement[];
 }
 
 interface MeshSettings {
@@ -256,6 +258,7 @@ export function createMeshPanel(root: HTMLElement, session: EditSession, options
   const weights = el(
     "div",
     { class: "mesh-weights", id: "mesh-weights" },
+    ...(options.extra ?? []),
     el("div", { class: "button-row" }, autoWeights),
     boneList,
     el("div", { class: "button-row" }, paint, mode),

@@ -1,7 +1,7 @@
 // Hovering and clicking bones in the viewport: while the Bones overlay shows, the bone
 // under the pointer is highlighted and a click selects it (Shift adds or removes it; a
 // click on nothing clears). A press the reach tool takes (on the right hand) is a drag,
-// never a selection.
+// never a selection. Bones locked in the hierarchy are neither hovered nor picked.
 import type { Player } from "@gelenk/player";
 import type { OverlayView } from "./overlays.js";
 import type { ReachTool } from "./reach-tool.js";
@@ -10,7 +10,14 @@ import type { ReachTool } from "./reach-tool.js";
 const PICK_RADIUS = 8;
 const CLICK_SLOP = 4;
 
-export function attachSelectTool(canvas: HTMLCanvasElement, player: Player, view: OverlayView, reach: ReachTool): void {
+export function attachSelectTool(
+  canvas: HTMLCanvasElement,
+  player: Player,
+  view: OverlayView,
+  reach: ReachTool,
+  /** Whether a bone (an index into `view.boneNames`) is locked. */
+  locked: (bone: number) => boolean = () => false,
+): void {
   const local = (event: PointerEvent): [number, number] => {
     const rect = canvas.getBoundingClientRect();
     return [event.clientX - rect.left, event.clientY - rect.top];
@@ -21,7 +28,7 @@ export function attachSelectTool(canvas: HTMLCanvasElement, player: Player, view
     const [ex] = player.toWorld(x + PICK_RADIUS, y);
     const name = player.character.pickBone(wx, wy, Math.abs(ex - wx));
     const index = name === undefined ? -1 : view.boneNames.indexOf(name);
-    return index < 0 ? undefined : index;
+    return index < 0 || locked(index) ? undefined : index;
   };
   const hover = (bone: number | undefined) => {
     view.setHover(bone);

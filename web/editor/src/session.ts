@@ -2,8 +2,11 @@
 // Rust) and what follows each change in TypeScript: the viewport's project and character
 // are pointed at the new document, the preview plays again, the selection follows its
 // bones by id, and the panels and autosave hear about it.
-import type { CanvasRenderer, Character, Editor, EditorBone, EditorChange, Project } from "@gelenk/core";
+import type { CanvasRenderer, Character, Editor, EditorBone, EditorChange, EditorSlot, Project } from "@gelenk/core";
 import type { OverlayView } from "./overlays.js";
+
+/** The rows the tree's hide and lock toggles are on (view state: never in the document or its history). */
+export type ViewKind = "bones" | "slots";
 
 /** What a change is for listeners: the change set, or "reset" after a whole new document. */
 export type SessionChange = EditorChange | "reset";
@@ -23,9 +26,14 @@ export class EditSession {
   private bonesCache: EditorBone[] | undefined;
   /** Show the setup pose (rigging) instead of the preview's animation. */
   private setup = false;
+  private shownSkin: string | undefined;
   /** The selected slot's id (a slot row picked in the hierarchy), for the mesh tools. */
   private slot: number | undefined;
   private readonly slotListeners: (() => void)[] = [];
+  /** The eye and lock toggles of the tree (as Spine's): view state by id, no undo. */
+  private readonly hiddenIds = { bones: new Set<number>(), slots: new Set<number>() };
+  private readonly lockedIds = { bones: new Set<number>(), slots: new Set<number>() };
+  private readonly viewStateListeners: (() => void)[] = [];
 
   constructor(
     private current: Editor,
@@ -86,6 +94,79 @@ export class EditSession {
     this.slotListeners.push(listener);
   }
 
+  /** Whether the eye toggle of this bone or slot is off (its own toggle, not inherited). */
+  isHidden(kind: ViewKind, id: number): boolean {
+    return this.hiddenIds[kind].has(id);
+  }
+
+  isLocked(kind: ViewKind, id: number): boolean {
+    return this.lockedIds[kind].has(id);
+  }
+
+  /** Hides or shows a bone (its slots and every bone below it with theirs) or a slot in the viewport. */
+  setHidden(kind: ViewKind, id: number, on: boolean): void {
+    if (on) this.hiddenIds[kind].add(id);
+    else this.hiddenIds[kind].delete(id);
+    this.refreshStage(false);
+    for (const listener of this.viewStateListeners) listener();
+  }
+
+  /** Locks a bone (and the bones below it) or a slot: the viewport no longer picks it. */
+  setLocked(kind: ViewKind, id: number, on: boolean): void {
+    if (on) this.lockedIds[kind].add(id);
+    else this.lockedIds[kind].delete(id);
+    for (const listener of this.viewStateListeners) listener();
+  }
+
+  /** Calls `listener` when a hide or lock toggle changes. */
+  onViewStateChange(listener: () => void): void {
+    this.viewStateListeners.push(listener);
+  }
+
+  /** Whether the bone or one above it is in `ids` (the hidden or the locked bones). */
+  private inherited(ids: Set<number>, bone: number | undefined): boolean {
+    for (let b = bone === undefined ? undefined : this.boneById(bone); b; ) {
+      if (ids.has(b.id)) return true;
+      b = b.parent === undefined ? undefined : this.boneById(b.parent);
+    }
+    return false;
+  }
+
+  /** Whether the bone is hidden in the viewport (its own toggle or a parent's). */
+  boneHidden(id: number): boolean {
+    return this.inherited(this.hiddenIds.bones, id);
+  }
+
+  /** Whether the bone is locked (its own toggle or a parent's): the viewport does not pick it. */
+  boneLocked(id: number): boolean {
+    return this.inherited(this.lockedIds.bones, id);
+  }
+
+  /** Whether the slot is hidden: its own toggle, or its bone is. */
+  slotHidden(slot: EditorSlot): boolean {
+    return this.hiddenIds.slots.has(slot.id) || this.inherited(this.hiddenIds.bones, slot.bone);
+  }
+
+  slotLocked(slot: EditorSlot): boolean {
+    return this.lockedIds.slots.has(slot.id) || this.inherited(this.lockedIds.bones, slot.bone);
+  }
+
+  /** The document's skins and the one the viewport shows (undefined: the default skin). */
+  skinNames(): string[] {
+    return this.stage.project.skinNames();
+  }
+
+  get skin(): string | undefined {
+    return this.shownSkin;
+  }
+
+  /** Shows another skin in the viewport (view state, like the player's `setSkin`; the document keeps none). */
+  setSkin(name: string | undefined): void {
+    this.stage.character.setSkin(name);
+    this.shownSkin = name;
+    this.stage.character.update();
+  }
+
   onChange(listener: (change: SessionChange) => void): void {
     this.listeners.push(listener);
   }
@@ -142,6 +223,12 @@ export class EditSession {
     this.current.free();
     this.current = editor;
     this.bonesCache = undefined;
+    // Ids belong to the old document: its hide and lock toggles and skin go with it.
+    for (const set of [this.hiddenIds.bones, this.hiddenIds.slots, this.lockedIds.bones, this.lockedIds.slots]) {
+      set.clear();
+    }
+    this.stage.character.setSkin(undefined);
+    this.shownSkin = undefined;
     this.view.setBoneNames(
       this.bones().map((b) => b.name),
       [],
@@ -172,12 +259,16 @@ export class EditSession {
 
   /** Puts the viewport on the current document, at the same playhead. */
   private refreshStage(images: boolean): void {
-    this.current.updateProject(this.stage.project);
+    // With slots hidden, the viewport shows a copy of the document without them.
+    const shown = this.viewDocument();
+    const source = shown ?? this.current;
+    source.updateProject(this.stage.project);
     // The renderer keeps the images it uploaded; only new images need a new upload.
     if (images) this.stage.renderer.setProject(this.stage.project);
     const character = this.stage.character;
     const time = character.time;
-    this.current.updateCharacter(character);
+    source.updateCharacter(character);
+    shown?.free();
     if (!this.setup) {
       this.stage.replay();
       character.setTime(time);
@@ -185,5 +276,26 @@ export class EditSession {
     character.update();
     // Cloth starts at rest on the pose shown, so the same document always looks the same.
     character.resetCloth();
+  }
+
+  /**
+   * A throwaway copy of the document whose hidden slots show no attachment, or undefined
+   * when nothing is hidden. The character has no per-slot hide of its own, so the viewport
+   * draws this copy; the document and its history never see it.
+   */
+  private viewDocument(): Editor | undefined {
+    if (this.hiddenIds.bones.size + this.hiddenIds.slots.size === 0) return undefined;
+    const hide = new Set(
+      this.current
+        .slots()
+        .filter((s) => s.attachment !== undefined && this.slotHidden(s))
+        .map((s) => s.name),
+    );
+    if (hide.size === 0) return undefined;
+    // The same wasm class as the document's editor (the session has no other handle on it).
+    const editor = this.current.constructor as unknown as { load(bytes: Uint8Array): Editor };
+    const copy = editor.load(this.current.toGelenk());
+    for (const slot of copy.slots()) if (hide.has(slot.name)) copy.setSlotAttachment(slot.id, undefined);
+    return copy;
   }
 }

@@ -5,16 +5,34 @@
 // drag is one undo step; Escape puts the bone back. Dragging an IK target moves it and
 // the chain follows, since the setup pose is solved. A press without a drag is a click and
 // selects as the Select tool does; a press on a bone not selected is the Select tool's.
+// A bone locked in the hierarchy is never grabbed.
+//
+// The gizmo's handles (gizmo.ts) come first: its square moves, its ring rotates, its
+// squares on the ring scale along the bone's x or y axis (Shift: steps of 0.1) or, with
+// Alt, shear that axis (Shift: 15°). Each drag is one undo step; Escape cancels it.
 import { boneWorld } from "@gelenk/core";
 import type { Player } from "@gelenk/player";
+import type { Gizmo, GizmoHandle } from "./gizmo.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
 
 /** How near a bone the pointer must be to grab it, and how far a click may wander (CSS px). */
 const PICK_RADIUS = 8;
 const CLICK_SLOP = 4;
-/** Shift while rotating snaps to this many degrees. */
+/** Shift while rotating (or shearing) snaps to this many degrees, while scaling to this step. */
 const ROTATE_SNAP = 15;
+const SCALE_SNAP = 0.1;
+
+/** What a drag changes. */
+export type DragMode = "move" | "rotate" | "scaleX" | "scaleY" | "shearX" | "shearY";
+const LABELS: Record<DragMode, string> = {
+  move: "Move",
+  rotate: "Rotate",
+  scaleX: "Scale",
+  scaleY: "Scale",
+  shearX: "Shear",
+  shearY: "Shear",
+};
 
 export interface TransformTool {
   /** Whether a bone is being dragged. */
@@ -26,6 +44,8 @@ export interface TransformOptions {
   enabled(): boolean;
   /** Space is held (a drag then pans). */
   spaceHeld(): boolean;
+  /** The primary selected bone's handles, tried before the bones. */
+  gizmo?: Gizmo;
 }
 
 interface Drag {
@@ -37,12 +57,19 @@ interface Drag {
   bone: number;
   name: string;
   index: number;
-  rotate: boolean;
+  mode: DragMode;
+  /** The gizmo handle pressed (undefined: the bone itself). */
+  handle: GizmoHandle | undefined;
   started: boolean;
   /** Set when the drag starts: the bone's setup values and the parent's world basis. */
   x0: number;
   y0: number;
   rotation0: number;
+  /** The value a scale or shear drag starts from, and the press's distance along the axis (CSS px). */
+  value0: number;
+  along0: number;
+  /** The axis scaled, on screen (unit). */
+  axis: [number, number];
   /** The inverse of the parent's world 2×2 matrix (world delta → parent-space delta). */
   inverse: [number, number, number, number];
   /** +1, or −1 when the parent mirrors (a world turn is then the opposite local turn). */
@@ -76,7 +103,8 @@ export function attachTransformTool(
     const [ex] = player.toWorld(x + PICK_RADIUS, y);
     const name = player.character.pickBone(wx, wy, Math.abs(ex - wx));
     const index = name === undefined ? -1 : view.boneNames.indexOf(name);
-    return index < 0 ? undefined : index;
+    const bone = index < 0 ? undefined : session.bones()[index];
+    return bone === undefined || session.boneLocked(bone.id) ? undefined : index;
   };
   const world = (name: string) => boneWorld(player.core, player.project, player.character, name);
 
@@ -98,30 +126,56 @@ export function attachTransformTool(
     d.origin = [own.x, own.y];
     d.angle = Math.atan2(d.world[1] - own.y, d.world[0] - own.x);
     d.turned = 0;
+    if (d.mode !== "move" && d.mode !== "rotate") {
+      d.value0 = bone[d.mode];
+      const [axisX, axisY] = d.mode === "scaleX" || d.mode === "shearX" ? [own.a, own.c] : [own.b, own.d];
+      const l = Math.hypot(axisX, axisY) || 1;
+      d.axis = [axisX / l, -axisY / l];
+      const [sx, sy] = player.toScreen(own.x, own.y);
+      d.along0 = (d.x - sx) * d.axis[0] + (d.y - sy) * d.axis[1];
+      if (Math.abs(d.along0) < 4) return false;
+    }
     d.started = true;
-    session.begin(`${d.rotate ? "Rotate" : "Move"} ${d.name}`);
+    options.gizmo?.setActive(d.handle);
+    session.begin(`${LABELS[d.mode]} ${d.name}`);
     return true;
   };
 
   const round = (value: number, snap: number | undefined) =>
     snap === undefined ? Number(value.toFixed(2)) : Math.round(value / snap) * snap;
 
-  const set = (d: Drag, property: "x" | "y" | "rotation", value: number) => {
+  const set = (
+    d: Drag,
+    property: "x" | "y" | "rotation" | "scaleX" | "scaleY" | "shearX" | "shearY",
+    value: number,
+  ) => {
     const bone = session.boneById(d.bone);
     if (bone && bone[property] !== value) session.run((e) => e.setBone(d.bone, property, value));
   };
 
   const follow = (d: Drag, event: PointerEvent) => {
-    const [wx, wy] = player.toWorld(...local(event));
-    if (d.rotate) {
+    const [px, py] = local(event);
+    const [wx, wy] = player.toWorld(px, py);
+    if (d.mode === "rotate" || d.mode === "shearX" || d.mode === "shearY") {
       const angle = Math.atan2(wy - d.origin[1], wx - d.origin[0]);
       let delta = angle - d.angle;
       if (delta > Math.PI) delta -= 2 * Math.PI;
       if (delta < -Math.PI) delta += 2 * Math.PI;
       d.angle = angle;
       d.turned += (delta * 180) / Math.PI;
-      const rotation = d.rotation0 + d.turn * d.turned;
-      set(d, "rotation", round(rotation, event.shiftKey ? ROTATE_SNAP : undefined));
+      const snap = event.shiftKey ? ROTATE_SNAP : undefined;
+      if (d.mode === "rotate") set(d, "rotation", round(d.rotation0 + d.turn * d.turned, snap));
+      else set(d, d.mode, round(d.value0 + d.turn * d.turned, snap));
+      return;
+    }
+    if (d.mode === "scaleX" || d.mode === "scaleY") {
+      const [sx, sy] = player.toScreen(d.origin[0], d.origin[1]);
+      const along = (px - sx) * d.axis[0] + (py - sy) * d.axis[1];
+      let value = (d.value0 * along) / d.along0;
+      value = event.shiftKey ? Math.round(value / SCALE_SNAP) * SCALE_SNAP : Number(value.toFixed(3));
+      // A zero scale collapses the bone (and cannot be scaled back by dragging).
+      if (Math.abs(value) < 0.01) value = (Math.sign(value) || 1) * (event.shiftKey ? SCALE_SNAP : 0.01);
+      set(d, d.mode, Number(value.toFixed(6)));
       return;
     }
     const dx = wx - d.world[0];
@@ -137,11 +191,28 @@ export function attachTransformTool(
     (event) => {
       if (drag || event.target !== canvas || event.button !== 0 || options.spaceHeld() || !options.enabled()) return;
       const [x, y] = local(event);
-      const index = pick(x, y);
+      const rotate = event.ctrlKey || event.metaKey;
+      // The gizmo's handles first (Ctrl+drag always turns the bone under the pointer).
+      const handle = rotate ? undefined : options.gizmo?.hit(x, y);
+      const frame = handle ? options.gizmo?.frame() : undefined;
+      const index = frame ? session.boneById(frame.bone)?.index : pick(x, y);
       // Only a selected bone is grabbed; a press elsewhere is the Select tool's (or the reach tool's).
       if (index === undefined || !view.selection.includes(index)) return;
       const bone = session.bones()[index];
       if (!bone) return;
+      const mode: DragMode =
+        handle === undefined
+          ? rotate
+            ? "rotate"
+            : "move"
+          : handle === "scaleX" || handle === "scaleY"
+            ? event.altKey
+              ? handle === "scaleX"
+                ? "shearX"
+                : "shearY"
+              : handle
+            : handle;
+      event.preventDefault();
       event.stopImmediatePropagation();
       canvas.setPointerCapture(event.pointerId);
       drag = {
@@ -152,11 +223,15 @@ export function attachTransformTool(
         bone: bone.id,
         name: bone.name,
         index,
-        rotate: event.ctrlKey || event.metaKey,
+        mode,
+        handle,
         started: false,
         x0: 0,
         y0: 0,
         rotation0: 0,
+        value0: 0,
+        along0: 1,
+        axis: [1, 0],
         inverse: [1, 0, 0, 1],
         turn: 1,
         origin: [0, 0],
@@ -189,12 +264,18 @@ export function attachTransformTool(
     if (!d || event.pointerId !== d.pointer) return;
     event.stopImmediatePropagation();
     drag = undefined;
+    options.gizmo?.setActive(undefined);
     if (d.started) {
       if (cancelled) session.cancel();
       else session.commit();
     } else if (!cancelled) {
-      // A click on a selected bone: what the Select tool does with it.
-      view.select(d.index, event.shiftKey);
+      // A click on a selected bone: what the Select tool does with it; on a handle, a
+      // click selects a bone under it (and keeps the selection where there is none).
+      if (d.handle === undefined) view.select(d.index, event.shiftKey);
+      else {
+        const under = pick(d.x, d.y);
+        if (under !== undefined) view.select(under, event.shiftKey);
+      }
     }
   };
   stage.addEventListener("pointerup", (event) => finish(event, false), { capture: true });
@@ -203,13 +284,21 @@ export function attachTransformTool(
     if (event.key !== "Escape" || !drag) return;
     const d = drag;
     drag = undefined;
+    options.gizmo?.setActive(undefined);
     if (d.started) session.cancel();
   });
 
   // A selected bone under the pointer can be dragged: show it (after the Select tool's hover).
   canvas.addEventListener("pointermove", (event) => {
     if (drag || !options.enabled()) return;
-    const index = pick(...local(event));
+    const [x, y] = local(event);
+    const handle = event.ctrlKey || event.metaKey ? undefined : options.gizmo?.hit(x, y);
+    if (handle !== undefined) {
+      canvas.style.cursor =
+        handle === "move" ? "move" : handle === "rotate" ? "alias" : event.altKey ? "ew-resize" : "nwse-resize";
+      return;
+    }
+    const index = pick(x, y);
     if (index !== undefined && view.selection.includes(index)) {
       canvas.style.cursor = event.ctrlKey || event.metaKey ? "alias" : "move";
     }
