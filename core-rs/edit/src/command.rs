@@ -264,6 +264,28 @@ pub enum Command {
         slot: SlotId,
         vertices: Vec<u32>,
     },
+    /// A new, empty skin (last in the list; the first skin is the default skin).
+    AddSkin {
+        name: String,
+    },
+    /// Renames a skin (skins are known by name).
+    RenameSkin {
+        skin: String,
+        name: String,
+    },
+    /// Deletes a skin with its attachments; the default (first) skin stays.
+    DeleteSkin {
+        skin: String,
+    },
+    /// Puts into `skin`, for `slot`, under `name`, a copy of the slot's attachment
+    /// `attachment.1` in skin `attachment.0` (replacing what `skin` had under `name`); with
+    /// `None`, removes `name` from `skin` for the slot.
+    SetSkinAttachment {
+        skin: String,
+        slot: SlotId,
+        name: String,
+        attachment: Option<(String, String)>,
+    },
 }
 
 impl Command {
@@ -296,6 +318,11 @@ impl Command {
             Command::MoveVertices { .. } => "Move vertices".into(),
             Command::AddVertex { .. } => "Add vertex".into(),
             Command::DeleteVertices { .. } => "Delete vertices".into(),
+            Command::AddSkin { name } => format!("Add skin {name}"),
+            Command::RenameSkin { name, .. } => format!("Rename skin to {name}"),
+            Command::DeleteSkin { skin } => format!("Delete skin {skin}"),
+            Command::SetSkinAttachment { skin, attachment: Some(_), .. } => format!("Add to skin {skin}"),
+            Command::SetSkinAttachment { skin, attachment: None, .. } => format!("Remove from skin {skin}"),
         }
     }
 }

@@ -14,6 +14,7 @@ mod ids;
 mod mesh;
 pub mod names;
 mod ops;
+mod skins;
 mod state;
 mod vertices;
 
@@ -26,6 +27,7 @@ pub use history::MAX_STEPS;
 pub use ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
 pub use mesh::MeshView;
 pub use ops::MAX_NAME;
+pub use skins::SkinView;
 pub use state::{AttachmentRef, Section};
 
 use gelenk_model::file::{FileBone, FileDocument, FileIk, FileSlot};
@@ -314,6 +316,12 @@ impl EditSession {
     /// The cloth that simulates the mesh slot `id` shows, with every parameter filled in.
     pub fn slot_cloth(&self, id: SlotId) -> Result<Option<ClothView>, EditError> {
         cloth::view(&self.state, id)
+    }
+
+    /// Every skin (the default first) with, per slot in draw order, the names of the
+    /// attachments it holds for the slot (slots it holds nothing for are left out).
+    pub fn skins(&self) -> Vec<SkinView> {
+        skins::view(&self.state)
     }
 
     pub fn bone_id(&self, name: &str) -> Option<BoneId> {

@@ -6,7 +6,7 @@ use crate::geometry::{local_from_world, setup_world, to_local_direction, to_loca
 use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
-use crate::{cloth, mesh, vertices};
+use crate::{cloth, mesh, skins, vertices};
 use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot};
 use gelenk_model::{Document, ImageAsset};
 use gelenk_pose::Affine;
@@ -36,6 +36,10 @@ pub(crate) fn sections(command: &Command) -> &'static [Section] {
         | Command::SetCloth { .. }
         | Command::EditPins { .. } => &[Cloth],
         Command::AddVertex { .. } | Command::DeleteVertices { .. } => &[Skins, Cloth],
+        Command::AddSkin { .. }
+        | Command::RenameSkin { .. }
+        | Command::DeleteSkin { .. }
+        | Command::SetSkinAttachment { .. } => &[Skins],
     }
 }
 
@@ -85,6 +89,12 @@ pub(crate) fn run(state: &mut State, doc: &Document, command: Command) -> Result
         Command::DeleteVertices { slot, vertices } => {
             vertices::delete_vertices(state, doc, slot, &vertices).map(|()| None)
         }
+        Command::AddSkin { name } => skins::add_skin(state, name).map(|()| None),
+        Command::RenameSkin { skin, name } => skins::rename_skin(state, &skin, name).map(|()| None),
+        Command::DeleteSkin { skin } => skins::delete_skin(state, &skin).map(|()| None),
+        Command::SetSkinAttachment { skin, slot, name, attachment } => {
+            skins::set_skin_attachment(state, &skin, slot, name, attachment)
+        }
     }
 }
 
@@ -97,7 +107,7 @@ fn finite(what: &'static str, value: f32) -> Result<f32, EditError> {
 }
 
 /// Refuses empty, overlong and taken names (`current`: the item being renamed, if any).
-fn check_name<'a>(
+pub(crate) fn check_name<'a>(
     what: &'static str,
     name: &str,
     mut existing: impl Iterator<Item = &'a str>,

@@ -43,6 +43,10 @@ enum Op {
     MoveVertices { slot: u8, vertex: u8, dx: f32, dy: f32, uvs: bool },
     AddVertex { slot: u8, triangle: u8, inside: bool },
     DeleteVertices { slot: u8, vertex: u8, two: bool },
+    AddSkin { name: u8 },
+    RenameSkin { which: u8, name: u8 },
+    DeleteSkin { which: u8 },
+    SkinAttachment { skin: u8, slot: u8, name: u8, from: u8, remove: bool },
     Begin,
     Commit,
     Cancel,
@@ -98,6 +102,16 @@ fn op() -> impl Strategy<Value = Op> {
         }),
         (sel(), sel(), any::<bool>()).prop_map(|(slot, triangle, inside)| Op::AddVertex { slot, triangle, inside }),
         (sel(), sel(), any::<bool>()).prop_map(|(slot, vertex, two)| Op::DeleteVertices { slot, vertex, two }),
+        sel().prop_map(|name| Op::AddSkin { name }),
+        (sel(), sel()).prop_map(|(which, name)| Op::RenameSkin { which, name }),
+        sel().prop_map(|which| Op::DeleteSkin { which }),
+        (sel(), sel(), sel(), sel(), any::<bool>()).prop_map(|(skin, slot, name, from, remove)| Op::SkinAttachment {
+            skin,
+            slot,
+            name,
+            from,
+            remove
+        }),
         Just(Op::Begin),
         Just(Op::Commit),
         Just(Op::Cancel),
@@ -122,6 +136,8 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
     let images: Vec<u32> = s.images().iter().map(|b| b.0 .0).collect();
     let iks: Vec<u32> = s.iks().iter().map(|b| b.0 .0).collect();
     let bone = |sel| BoneId(pick(&bones, sel));
+    let skins: Vec<String> = s.skins().into_iter().map(|k| k.name).collect();
+    let skin = |sel: u8| skins.get(sel as usize % (skins.len() + 1)).cloned().unwrap_or_else(|| "nope".into());
     let command = match *op {
         Op::AddBone { parent, name: n, world, x, y, rotation, length } => {
             let parent = (parent % 5 != 0).then(|| bone(parent));
@@ -288,6 +304,23 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
                 vertices.push(u32::from(vertex / 6 % 6));
             }
             Command::DeleteVertices { slot: SlotId(pick(&slots, slot)), vertices }
+        }
+        Op::AddSkin { name: n } => Command::AddSkin { name: name(n) },
+        Op::RenameSkin { which, name: n } => Command::RenameSkin { skin: skin(which), name: name(n) },
+        Op::DeleteSkin { which } => Command::DeleteSkin { skin: skin(which) },
+        Op::SkinAttachment { skin: k, slot, name: n, from, remove } => {
+            let slot = SlotId(pick(&slots, slot));
+            // The slot's attachment names in any skin, and one it does not have.
+            let mut held: Vec<String> = s
+                .slots()
+                .iter()
+                .filter(|v| v.id == slot)
+                .flat_map(|v| v.attachments.iter().map(|a| a.name.clone()))
+                .collect();
+            held.push("nope".into());
+            let pick_name = |sel: u8| held[sel as usize % held.len()].clone();
+            let attachment = (!remove).then(|| (skin(from), pick_name(from / 7)));
+            Command::SetSkinAttachment { skin: skin(k), slot, name: pick_name(n), attachment }
         }
         Op::Begin => return s.begin("drag"),
         Op::Commit => return s.commit().map(|_| ()),

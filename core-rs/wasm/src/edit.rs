@@ -83,6 +83,8 @@ export interface EditorCloth {
   damping: number;
   iterations: number;
 }
+/** A skin (the first is the default skin) and, per slot it holds something for, the attachment names it holds. */
+export interface EditorSkin { name: string; slots: { slot: number; attachments: string[] }[]; }
 /** Every step's label, oldest first; `position` of them are applied, the rest can be redone. */
 export interface EditorHistory { labels: string[]; position: number; open?: string; }
 "#;
@@ -101,6 +103,8 @@ extern "C" {
     pub type EditorIks;
     #[wasm_bindgen(typescript_type = "EditorHistory")]
     pub type EditorHistory;
+    #[wasm_bindgen(typescript_type = "EditorSkin[]")]
+    pub type EditorSkins;
     #[wasm_bindgen(typescript_type = "EditorMesh | undefined")]
     pub type EditorMeshOrNone;
     #[wasm_bindgen(typescript_type = "EditorCloth | undefined")]
@@ -336,6 +340,41 @@ impl Editor {
     #[wasm_bindgen(js_name = moveSlot)]
     pub fn move_slot(&mut self, slot: u32, index: usize) -> Result<EditorChange, JsError> {
         self.run(Command::MoveSlot { slot: SlotId(slot), index })
+    }
+
+    // --- skins ---
+
+    /// A new, empty skin (what it lacks is taken from the default skin).
+    #[wasm_bindgen(js_name = addSkin)]
+    pub fn add_skin(&mut self, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::AddSkin { name })
+    }
+
+    #[wasm_bindgen(js_name = renameSkin)]
+    pub fn rename_skin(&mut self, skin: String, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::RenameSkin { skin, name })
+    }
+
+    /// Deletes a skin with its attachments (never the default, first skin).
+    #[wasm_bindgen(js_name = deleteSkin)]
+    pub fn delete_skin(&mut self, skin: String) -> Result<EditorChange, JsError> {
+        self.run(Command::DeleteSkin { skin })
+    }
+
+    /// Puts into `skin`, for the slot, under `name`, a copy of the slot's attachment
+    /// `fromName` (default: `name`) in skin `fromSkin`; without `fromSkin`, removes `name`
+    /// from `skin` for the slot.
+    #[wasm_bindgen(js_name = setSkinAttachment)]
+    pub fn set_skin_attachment(
+        &mut self,
+        skin: String,
+        slot: u32,
+        name: String,
+        from_skin: Option<String>,
+        from_name: Option<String>,
+    ) -> Result<EditorChange, JsError> {
+        let attachment = from_skin.map(|k| (k, from_name.unwrap_or_else(|| name.clone())));
+        self.run(Command::SetSkinAttachment { skin, slot: SlotId(slot), name, attachment })
     }
 
     // --- IK ---
@@ -696,6 +735,29 @@ impl Editor {
                     ("blend", name_of(&s.blend).into()),
                     ("blur", f64::from(s.blur).into()),
                 ]))
+            })
+            .collect();
+        list.unchecked_into()
+    }
+
+    /// The skins, the default first, each with the attachment names it holds per slot.
+    pub fn skins(&self) -> EditorSkins {
+        let list: Array = self
+            .session
+            .skins()
+            .iter()
+            .map(|k| {
+                let slots: Array = k
+                    .slots
+                    .iter()
+                    .map(|(id, names)| {
+                        JsValue::from(object(&[
+                            ("slot", id.0.into()),
+                            ("attachments", strings(names.iter().map(String::as_str))),
+                        ]))
+                    })
+                    .collect();
+                JsValue::from(object(&[("name", k.name.as_str().into()), ("slots", slots.into())]))
             })
             .collect();
         list.unchecked_into()

@@ -3,7 +3,10 @@
 // alpha, the optional dark colour (two-colour tint), blend mode and blur, and its place in
 // the draw order ("Bring forward" / "Send backward", and the whole draw order listed front
 // first). Every change is one undo step: a colour picker drag or a scrub too. Above it,
-// always shown, the skin the viewport shows (view state, as the player's `setSkin`).
+// always shown, the skin the viewport shows (view state, as the player's `setSkin`), with
+// "New skin" (named in the field beside it) and "Delete skin"; in the section, which of the
+// slot's attachments the shown skin holds (a checkbox each: a copy from the skin that has
+// it, or out of the skin). Each of these is one undo step too.
 import type { EditorSlot } from "@gelenk/core";
 import { el } from "./dom.js";
 import { numberField } from "./number-field.js";
@@ -78,13 +81,59 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
 
   // The skin the viewport shows.
   const skin = el("select", { id: "skin-select", class: "select", title: "The skin the viewport shows (not saved)" });
-  skin.addEventListener("change", () => session.setSkin(skin.value === "" ? undefined : skin.value));
+  skin.addEventListener("change", () => {
+    session.setSkin(skin.value === "" ? undefined : skin.value);
+    update();
+  });
+  const skinName = el("input", {
+    type: "text",
+    id: "skin-new-name",
+    class: "text-input",
+    autocomplete: "off",
+    spellcheck: "false",
+    placeholder: "New skin name",
+    "aria-label": "New skin name",
+  });
+  const addSkin = el(
+    "button",
+    { type: "button", id: "skin-add", title: "A new, empty skin with this name" },
+    "New skin",
+  );
+  const createSkin = () => {
+    const n = skinName.value;
+    session.begin(`Add skin ${n}`);
+    const done = session.run((e) => e.addSkin(n));
+    session.commit();
+    if (!done) return;
+    skinName.value = "";
+    session.setSkin(n);
+    update();
+  };
+  addSkin.addEventListener("click", createSkin);
+  skinName.addEventListener("keydown", (event) => {
+    if (event.key === "Enter") createSkin();
+  });
+  const deleteSkin = el(
+    "button",
+    { type: "button", id: "skin-delete", title: "Delete the shown skin (never the default skin)" },
+    "Delete skin",
+  );
+  deleteSkin.addEventListener("click", () => {
+    const n = session.skin;
+    if (n === undefined) return;
+    step(`Delete skin ${n}`, (e) => e.deleteSkin(n));
+    update();
+  });
   const skinField = el(
     "div",
     { class: "field skin-field" },
     el("label", { class: "field-label", for: skin.id }, "Skin"),
     skin,
+    el("div", { class: "button-row" }, skinName, addSkin, deleteSkin),
   );
+  /** The shown skin's name (the default skin's when none is chosen). */
+  const shownSkin = () => session.skin ?? session.skinNames()[0];
+  const inSkin = el("div", { class: "skin-attachments", id: "skin-attachments" });
 
   const heading = el("p", { class: "inspector-target", id: "slot-target" });
   const name = el("input", {
@@ -220,6 +269,7 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
     heading,
     field("Name", name.id, name),
     field("Attachment", attachment.id, attachment),
+    el("div", { class: "field" }, el("p", { class: "field-label" }, "In skin"), inSkin),
     field("Tint", color.id, color),
     el("div", { class: "number-grid" }, alpha.element, blur.element),
     field("Dark", darkOn.id, el("div", { class: "button-row" }, darkOn, dark)),
@@ -232,6 +282,7 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
 
   let orderSignature = "";
   let skinSignature = "";
+  let shownSignature = "";
   const update = () => {
     const skins = session.skinNames();
     const nextSkins = JSON.stringify(skins);
@@ -245,7 +296,12 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
         }),
       );
     }
+    // The viewport's skin by name: gone (deleted, undone) is the default again.
+    if (session.skin !== undefined && !skins.includes(session.skin)) session.setSkin(undefined);
+    else if (session.skin !== undefined && nextSkins !== shownSignature) session.setSkin(session.skin);
+    shownSignature = nextSkins;
     skin.value = session.skin ?? "";
+    deleteSkin.disabled = session.skin === undefined;
     skin.disabled = skins.length < 2;
 
     const all = slots();
@@ -256,13 +312,38 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
     if (document.activeElement !== name) name.value = s.name;
     attachment.replaceChildren(
       el("option", { value: "" }, "(none)"),
-      ...s.attachments.map((a) => {
+      ...[...new Set(s.attachments)].map((a) => {
         const option = el("option", { value: a });
         option.textContent = a;
         return option;
       }),
     );
     attachment.value = s.attachment ?? "";
+    const held = (k: { slots: { slot: number; attachments: string[] }[] } | undefined, a: string) =>
+      k?.slots.some((x) => x.slot === s.id && x.attachments.includes(a)) ?? false;
+    const allSkins = session.editor.skins();
+    const here = shownSkin();
+    const current = allSkins.find((k) => k.name === here);
+    inSkin.replaceChildren(
+      ...[...new Set(s.attachments)].map((a) => {
+        const box = el("input", { type: "checkbox", class: "skin-attachment", "data-attachment": a });
+        box.checked = held(current, a);
+        box.disabled = here === undefined;
+        box.addEventListener("change", () => {
+          if (here === undefined) return;
+          const from = allSkins.find((k) => held(k, a))?.name;
+          if (box.checked && from !== undefined) {
+            step(`Add ${a} to skin ${here}`, (e) => e.setSkinAttachment(here, s.id, a, from));
+          } else if (!box.checked) {
+            step(`Remove ${a} from skin ${here}`, (e) => e.setSkinAttachment(here, s.id, a));
+          }
+          update();
+        });
+        const text = el("span", {});
+        text.textContent = a;
+        return el("label", { class: "skin-attachment-row" }, box, text);
+      }),
+    );
     color.value = rgbOf(s.color);
     alpha.show(Number(alphaOf(s.color).toFixed(2)));
     darkOn.checked = s.dark !== undefined;
