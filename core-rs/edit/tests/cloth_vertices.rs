@@ -6,30 +6,15 @@
 
 mod common;
 
-use common::{arm, assert_loads, png};
+use common::{arm, arm_without_ik, assert_loads, png, slot_on_upper};
 use gelenk_edit::{BoneId, ClothProps, Command, EditError, EditSession, MeshData, PinEdit, SlotId};
 use std::sync::Arc;
 
 /// A 20×20 square on the upper arm: its outline (8 vertices, anticlockwise from the
 /// bottom left) and its centre, in a fan of 8 triangles.
 fn square(weights: Option<Vec<Vec<(BoneId, f32)>>>) -> (EditSession, SlotId) {
-    let mut s = arm();
-    s.apply(Command::SetIk { ik: s.iks()[0].0, mix: Some(0.0), bend: None }).unwrap();
-    let image = s.apply(Command::AddImage { name: "sq".into(), png: Arc::from(png(8, 8)) }).unwrap().created;
-    let upper = s.bone_id("upper").unwrap();
-    let slot = s
-        .apply(Command::AddSlot {
-            bone: upper,
-            name: "sq".into(),
-            image: gelenk_edit::ImageId(image.unwrap()),
-            x: 25.0,
-            y: 0.0,
-            rotation: 0.0,
-        })
-        .unwrap()
-        .created
-        .unwrap();
-    let slot = SlotId(slot);
+    let mut s = arm_without_ik();
+    let slot = slot_on_upper(&mut s, "sq", png(8, 8));
     let ring = [
         [-10.0, -10.0],
         [0.0, -10.0],

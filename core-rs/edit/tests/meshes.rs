@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{arm, assert_loads};
+use common::{arm, arm_without_ik, assert_loads, slot_on_upper};
 use gelenk_edit::{BrushMode, Command, EditError, EditSession, MeshData, MeshParams, Section, SlotId, WeightEdit};
 use gelenk_model::file::FileAttachment;
 use std::sync::Arc;
@@ -21,32 +21,11 @@ fn disc_png() -> Vec<u8> {
     out
 }
 
-/// The arm rig, its IK off (meshes bind in the setup pose of forward kinematics, which the
-/// tests compare with an instance's pose).
-fn arm_without_ik() -> EditSession {
-    let mut s = arm();
-    s.apply(Command::SetIk { ik: s.iks()[0].0, mix: Some(0.0), bend: None }).unwrap();
-    s
-}
-
 /// The arm rig with a disc slot on the upper arm, centred on its middle.
 fn with_disc() -> (EditSession, SlotId) {
     let mut s = arm_without_ik();
-    let image = s.apply(Command::AddImage { name: "disc".into(), png: Arc::from(disc_png()) }).unwrap().created;
-    let upper = s.bone_id("upper").unwrap();
-    let slot = s
-        .apply(Command::AddSlot {
-            bone: upper,
-            name: "disc".into(),
-            image: gelenk_edit::ImageId(image.unwrap()),
-            x: 25.0,
-            y: 0.0,
-            rotation: 0.0,
-        })
-        .unwrap()
-        .created
-        .unwrap();
-    (s, SlotId(slot))
+    let slot = slot_on_upper(&mut s, "disc", disc_png());
+    (s, slot)
 }
 
 fn params(padding: f32) -> MeshParams {

@@ -2,7 +2,7 @@
 //! target, a region and a weighted mesh, an animation keying bones, slots, draw order and IK.
 #![allow(dead_code)]
 
-use gelenk_edit::EditSession;
+use gelenk_edit::{Command, EditSession, ImageId, SlotId};
 use gelenk_model::file::FileDocument;
 use gelenk_model::Document;
 use std::sync::Arc;
@@ -63,4 +63,31 @@ pub fn assert_loads(session: &EditSession) {
     }
     let bytes = session.to_gelenk().expect("packs");
     Document::load(&bytes).expect("the saved file loads");
+}
+
+/// The arm rig with its IK off: meshes bind in the setup pose of forward kinematics, which
+/// the tests compare with an instance's pose.
+pub fn arm_without_ik() -> EditSession {
+    let mut s = arm();
+    s.apply(Command::SetIk { ik: s.iks()[0].0, mix: Some(0.0), bend: None }).unwrap();
+    s
+}
+
+/// A slot `name` showing the image `png` (added as `name`) on the upper arm, 25 along it.
+pub fn slot_on_upper(s: &mut EditSession, name: &str, png: Vec<u8>) -> SlotId {
+    let image = s.apply(Command::AddImage { name: name.into(), png: Arc::from(png) }).unwrap().created;
+    let upper = s.bone_id("upper").unwrap();
+    let slot = s
+        .apply(Command::AddSlot {
+            bone: upper,
+            name: name.into(),
+            image: ImageId(image.unwrap()),
+            x: 25.0,
+            y: 0.0,
+            rotation: 0.0,
+        })
+        .unwrap()
+        .created
+        .unwrap();
+    SlotId(slot)
 }
