@@ -6,7 +6,7 @@
 // one undo step (a mix scrub too).
 import type { EditorBone, EditorIk } from "@gelenk/core";
 import { freeName } from "./bone-tool.js";
-import { el } from "./dom.js";
+import { el, renameField } from "./dom.js";
 import { numberField } from "./number-field.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
@@ -120,20 +120,12 @@ export function createConstraintsPanel(
     spellcheck: "false",
     "aria-label": "Constraint name",
   });
-  const rename = () => {
-    const ik = selected();
-    const name = nameInput.value;
-    if (ik && name !== ik.name) session.run((e) => e.renameIk(ik.id, name));
-    update();
-  };
-  nameInput.addEventListener("keydown", (event) => {
-    if (event.key === "Enter") rename();
-    if (event.key === "Escape") {
-      nameInput.value = selected()?.name ?? "";
-      nameInput.blur();
-    }
-  });
-  nameInput.addEventListener("blur", rename);
+  renameField(
+    nameInput,
+    selected,
+    (ik, name) => session.run((e) => e.renameIk(ik.id, name)),
+    () => update(),
+  );
 
   const clampMix = (value: number) => Math.min(1, Math.max(0, value));
   const mix = numberField({

@@ -16,6 +16,14 @@ const BONE_TYPE = "application/x-gelenk-bone";
 /** The drag payload of a slot row: the slot's id. */
 const SLOT_TYPE = "application/x-gelenk-slot";
 
+/** A row's rename in place: its shown name, the name now, how to set it, and how to focus the row again. */
+interface Rename {
+  name: HTMLElement;
+  current: string;
+  apply: (value: string) => void;
+  refocus: () => void;
+}
+
 /** The eye and lock buttons of a row. */
 function viewToggles(session: EditSession, kind: ViewKind, id: number, name: string): HTMLElement {
   const button = (what: "hide" | "lock", title: string) => {
@@ -58,12 +66,68 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
 
   const rows = new Map<number, HTMLElement>();
   const slotRows = new Map<number, HTMLElement>();
-  /** The bone being dragged onto a new parent (dragover cannot read the drag's data). */
-  let dragged: number | undefined;
-  /** The slot being dragged to another place in the draw order. */
-  let draggedSlot: number | undefined;
+  /**
+   * The bone being dragged onto a new parent, the slot being dragged to another place in
+   * the draw order (dragover cannot read the drag's data).
+   */
+  const dragged: Partial<Record<ViewKind, number>> = {};
   const clearDropMark = () => {
     for (const r of tree.querySelectorAll(".drop-into")) r.classList.remove("drop-into");
+  };
+  /** Makes `row` (of bone or slot `id`) draggable onto rows of its kind that `accepts`. */
+  const dragRow = (
+    row: HTMLElement,
+    kind: ViewKind,
+    id: number,
+    accepts: (moving: number) => boolean,
+    drop: (moving: number) => void,
+  ) => {
+    row.draggable = true;
+    row.addEventListener("dragstart", (event) => {
+      dragged[kind] = id;
+      event.dataTransfer?.setData(kind === "bones" ? BONE_TYPE : SLOT_TYPE, String(id));
+      if (event.dataTransfer) event.dataTransfer.effectAllowed = "move";
+    });
+    row.addEventListener("dragend", () => {
+      dragged[kind] = undefined;
+      clearDropMark();
+    });
+    row.addEventListener("dragover", (event) => {
+      const moving = dragged[kind];
+      if (moving === undefined || moving === id || !accepts(moving)) return;
+      event.preventDefault();
+      if (event.dataTransfer) event.dataTransfer.dropEffect = "move";
+      clearDropMark();
+      row.classList.add("drop-into");
+    });
+    row.addEventListener("dragleave", () => row.classList.remove("drop-into"));
+    row.addEventListener("drop", (event) => {
+      const moving = dragged[kind];
+      dragged[kind] = undefined;
+      clearDropMark();
+      if (moving === undefined || moving === id) return;
+      event.preventDefault();
+      drop(moving);
+    });
+  };
+  /**
+   * A row's keys: double-click or F2 renames it in place (`name`, the shown name, turns
+   * into a field), Enter or Space picks it, the arrows move to the next or previous row.
+   */
+  const rowKeys = (row: HTMLElement, renamed: Rename, pick: (event: KeyboardEvent) => void) => {
+    const rename = () => startRename(row, renamed);
+    row.addEventListener("dblclick", rename);
+    row.addEventListener("keydown", (event) => {
+      if (event.key === "F2") rename();
+      else if (event.key === "Enter" || event.key === " ") {
+        event.preventDefault();
+        pick(event);
+      } else if (event.key === "ArrowDown" || event.key === "ArrowUp") {
+        event.preventDefault();
+        const all = [...tree.querySelectorAll<HTMLElement>(".tree-row")];
+        all[all.indexOf(row) + (event.key === "ArrowDown" ? 1 : -1)]?.focus();
+      }
+    });
   };
   const build = () => {
     const bones = session.bones();
@@ -119,53 +183,24 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         viewToggles(session, "bones", bone.id, bone.name),
       );
       row.addEventListener("click", (event) => session.selectBone(bone.id, event.shiftKey));
-      row.draggable = true;
-      row.addEventListener("dragstart", (event) => {
-        dragged = bone.id;
-        event.dataTransfer?.setData(BONE_TYPE, String(bone.id));
-        if (event.dataTransfer) event.dataTransfer.effectAllowed = "move";
-      });
-      row.addEventListener("dragend", () => {
-        dragged = undefined;
-        clearDropMark();
-      });
-      row.addEventListener("dragover", (event) => {
-        if (dragged === undefined || dragged === bone.id || dragged === bone.parent) return;
-        event.preventDefault();
-        if (event.dataTransfer) event.dataTransfer.dropEffect = "move";
-        clearDropMark();
-        row.classList.add("drop-into");
-      });
-      row.addEventListener("dragleave", () => row.classList.remove("drop-into"));
-      row.addEventListener("drop", (event) => {
-        const moving = dragged;
-        dragged = undefined;
-        clearDropMark();
-        if (moving === undefined || moving === bone.id) return;
-        event.preventDefault();
+      dragRow(
+        row,
+        "bones",
+        bone.id,
+        (moving) => moving !== bone.parent,
         // Refused moves (into its own descendant) say why in the status bar.
-        session.run((e) => e.reparent(moving, bone.id));
-      });
-      const rename = () =>
-        startRename(
-          row,
+        (moving) => session.run((e) => e.reparent(moving, bone.id)),
+      );
+      rowKeys(
+        row,
+        {
           name,
-          bone.name,
-          (value) => session.run((e) => e.renameBone(bone.id, value)),
-          () => rows.get(bone.id)?.focus(),
-        );
-      row.addEventListener("dblclick", rename);
-      row.addEventListener("keydown", (event) => {
-        if (event.key === "F2") rename();
-        else if (event.key === "Enter" || event.key === " ") {
-          event.preventDefault();
-          session.selectBone(bone.id, event.shiftKey);
-        } else if (event.key === "ArrowDown" || event.key === "ArrowUp") {
-          event.preventDefault();
-          const all = [...tree.querySelectorAll<HTMLElement>(".tree-row")];
-          all[all.indexOf(row) + (event.key === "ArrowDown" ? 1 : -1)]?.focus();
-        }
-      });
+          current: bone.name,
+          apply: (value) => session.run((e) => e.renameBone(bone.id, value)),
+          refocus: () => rows.get(bone.id)?.focus(),
+        },
+        (event) => session.selectBone(bone.id, event.shiftKey),
+      );
       rows.set(bone.id, row);
       const li = el("li", { role: "treeitem", "aria-expanded": String(open) }, row);
       if (open && kids.length + own.length > 0) {
@@ -191,37 +226,20 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         viewToggles(session, "slots", slot.id, slot.name),
       );
       // Drop a slot on another: it takes that slot's place in the draw order (one undo step).
-      row.draggable = true;
-      row.addEventListener("dragstart", (event) => {
-        draggedSlot = slot.id;
-        event.dataTransfer?.setData(SLOT_TYPE, String(slot.id));
-        if (event.dataTransfer) event.dataTransfer.effectAllowed = "move";
-      });
-      row.addEventListener("dragend", () => {
-        draggedSlot = undefined;
-        clearDropMark();
-      });
-      row.addEventListener("dragover", (event) => {
-        if (draggedSlot === undefined || draggedSlot === slot.id) return;
-        event.preventDefault();
-        if (event.dataTransfer) event.dataTransfer.dropEffect = "move";
-        clearDropMark();
-        row.classList.add("drop-into");
-      });
-      row.addEventListener("dragleave", () => row.classList.remove("drop-into"));
-      row.addEventListener("drop", (event) => {
-        const moving = draggedSlot;
-        draggedSlot = undefined;
-        clearDropMark();
-        if (moving === undefined || moving === slot.id) return;
-        event.preventDefault();
-        const index = session.editor.slots().findIndex((s) => s.id === slot.id);
-        if (index < 0) return;
-        const name = session.editor.slots().find((s) => s.id === moving)?.name ?? "slot";
-        session.begin(`Move ${name} in the draw order`);
-        session.run((e) => e.moveSlot(moving, index));
-        session.commit();
-      });
+      dragRow(
+        row,
+        "slots",
+        slot.id,
+        () => true,
+        (moving) => {
+          const index = session.editor.slots().findIndex((s) => s.id === slot.id);
+          if (index < 0) return;
+          const name = session.editor.slots().find((s) => s.id === moving)?.name ?? "slot";
+          session.begin(`Move ${name} in the draw order`);
+          session.run((e) => e.moveSlot(moving, index));
+          session.commit();
+        },
+      );
       // Clicking a slot selects it (for its mesh and weights in the inspector) and its bone;
       // clicking the selected slot again lets it go.
       const pick = () => {
@@ -230,26 +248,16 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
         if (!again) session.selectBone(slot.bone);
       };
       row.addEventListener("click", pick);
-      const rename = () =>
-        startRename(
-          row,
+      rowKeys(
+        row,
+        {
           name,
-          slot.name,
-          (value) => session.run((e) => e.renameSlot(slot.id, value)),
-          () => slotRows.get(slot.id)?.focus(),
-        );
-      row.addEventListener("dblclick", rename);
-      row.addEventListener("keydown", (event) => {
-        if (event.key === "F2") rename();
-        else if (event.key === "Enter" || event.key === " ") {
-          event.preventDefault();
-          pick();
-        } else if (event.key === "ArrowDown" || event.key === "ArrowUp") {
-          event.preventDefault();
-          const all = [...tree.querySelectorAll<HTMLElement>(".tree-row")];
-          all[all.indexOf(row) + (event.key === "ArrowDown" ? 1 : -1)]?.focus();
-        }
-      });
+          current: slot.name,
+          apply: (value) => session.run((e) => e.renameSlot(slot.id, value)),
+          refocus: () => slotRows.get(slot.id)?.focus(),
+        },
+        pick,
+      );
       slotRows.set(slot.id, row);
       return el("li", { role: "treeitem" }, row);
     };
@@ -258,13 +266,7 @@ export function createHierarchy(root: HTMLElement, session: EditSession, view: O
     markToggles();
   };
 
-  const startRename = (
-    row: HTMLElement,
-    name: HTMLElement,
-    current: string,
-    apply: (value: string) => void,
-    refocus: () => void,
-  ) => {
+  const startRename = (row: HTMLElement, { name, current, apply, refocus }: Rename) => {
     if (renaming) return;
     renaming = true;
     const input = el("input", { type: "text", class: "tree-rename", "aria-label": "New name", spellcheck: "false" });

@@ -3,7 +3,7 @@
 // for a slot selected in the hierarchy, its properties (slot-panel.ts) and its mesh and
 // weights (mesh-panel.ts).
 import type { EditorBone } from "@gelenk/core";
-import { el } from "./dom.js";
+import { el, renameField } from "./dom.js";
 import { createMeshPanel, type MeshPanelOptions } from "./mesh-panel.js";
 import { numberField } from "./number-field.js";
 import type { EditSession } from "./session.js";
@@ -59,20 +59,12 @@ export function createInspector(
     "aria-label": "Bone name",
   });
   const selected = () => session.selectedBone();
-  const rename = () => {
-    const bone = selected();
-    const name = nameInput.value;
-    if (bone && name !== bone.name) session.run((e) => e.renameBone(bone.id, name));
-    update();
-  };
-  nameInput.addEventListener("keydown", (event) => {
-    if (event.key === "Enter") rename();
-    if (event.key === "Escape") {
-      nameInput.value = selected()?.name ?? "";
-      nameInput.blur();
-    }
-  });
-  nameInput.addEventListener("blur", rename);
+  renameField(
+    nameInput,
+    selected,
+    (bone, name) => session.run((e) => e.renameBone(bone.id, name)),
+    () => update(),
+  );
 
   const fields = PROPERTIES.map((p) => {
     const field = numberField({

@@ -8,7 +8,7 @@
 // slot's attachments the shown skin holds (a checkbox each: a copy from the skin that has
 // it, or out of the skin). Each of these is one undo step too.
 import type { EditorSlot } from "@gelenk/core";
-import { el } from "./dom.js";
+import { el, renameField } from "./dom.js";
 import { numberField } from "./number-field.js";
 import type { EditSession } from "./session.js";
 
@@ -144,19 +144,12 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
     spellcheck: "false",
     "aria-label": "Slot name",
   });
-  const rename = () => {
-    const slot = selected();
-    if (slot && name.value !== slot.name) session.run((e) => e.renameSlot(slot.id, name.value));
-    update();
-  };
-  name.addEventListener("keydown", (event) => {
-    if (event.key === "Enter") rename();
-    if (event.key === "Escape") {
-      name.value = selected()?.name ?? "";
-      name.blur();
-    }
-  });
-  name.addEventListener("blur", rename);
+  renameField(
+    name,
+    selected,
+    (slot, value) => session.run((e) => e.renameSlot(slot.id, value)),
+    () => update(),
+  );
 
   const attachment = el("select", { id: "slot-attachment", class: "select" });
   attachment.addEventListener("change", () =>

@@ -6,6 +6,7 @@
 // only the UVs (the image slides under the vertices); otherwise the UVs follow the
 // vertices, so the image stays where it is.
 import type { Player } from "@gelenk/player";
+import { canvasPoint, onCanvasPress, SVG, slotScreenVertices, type ViewportToolOptions } from "./brush.js";
 import { el } from "./dom.js";
 import { typing } from "./keys.js";
 import type { EditSession } from "./session.js";
@@ -19,14 +20,9 @@ export interface VertexTool {
   onToggle(listener: (on: boolean) => void): void;
 }
 
-export interface VertexToolOptions {
-  spaceHeld(): boolean;
-  /** The tool was turned on (main.ts shows the setup pose and the wireframes). */
-  onActivate(): void;
-  error(message: string): void;
-}
+/** `onActivate`: main.ts shows the setup pose and the wireframes. */
+export type VertexToolOptions = ViewportToolOptions;
 
-const SVG = "http://www.w3.org/2000/svg";
 /** How near (CSS px) a press must be to pick a vertex. */
 const PICK = 8;
 
@@ -52,24 +48,12 @@ export function attachVertexTool(
   layer.append(dots, box);
   (canvas.parentElement ?? stage).append(layer);
 
-  const local = (event: PointerEvent): [number, number] => {
-    const rect = canvas.getBoundingClientRect();
-    return [event.clientX - rect.left, event.clientY - rect.top];
-  };
-  const slotName = () => {
-    const id = session.selectedSlot;
-    return id === undefined ? undefined : session.editor.slots().find((s) => s.id === id)?.name;
-  };
+  const local = (event: PointerEvent) => canvasPoint(canvas, event);
   /** The mesh's vertices on screen (the pose shown). */
   const screenVertices = (): [number, number][] => {
-    const name = slotName();
     const id = session.selectedSlot;
-    if (name === undefined || id === undefined || !session.editor.slotMesh(id)) return [];
-    const v = player.character.slotVertices(name);
-    if (!v) return [];
-    const out: [number, number][] = [];
-    for (let i = 0; i + 1 < v.length; i += 2) out.push(player.toScreen(v[i] ?? 0, v[i + 1] ?? 0));
-    return out;
+    if (id === undefined || !session.editor.slotMesh(id)) return [];
+    return slotScreenVertices(session, player, id) ?? [];
   };
   const nearest = (x: number, y: number): number | undefined => {
     let best: number | undefined;
@@ -122,39 +106,33 @@ export function attachVertexTool(
     selection.sort((a, b) => a - b);
   };
 
-  stage.addEventListener(
-    "pointerdown",
-    (event) => {
-      if (!active || event.target !== canvas || event.button !== 0 || options.spaceHeld()) return;
-      event.stopImmediatePropagation();
-      event.preventDefault();
-      const slot = session.selectedSlot;
-      if (slot === undefined || !session.editor.slotMesh(slot)) {
-        options.error("Select a slot with a mesh in the hierarchy to edit its vertices");
-        return;
-      }
-      const [x, y] = local(event);
-      if (event.altKey) {
-        const [wx, wy] = player.toWorld(x, y);
-        const change = session.run((e) => e.addVertex(slot, wx, wy));
-        if (change?.created !== undefined) selection = [change.created];
-        return;
-      }
-      const hit = nearest(x, y);
-      canvas.setPointerCapture(event.pointerId);
-      if (hit === undefined) {
-        drag = { kind: "box", pointer: event.pointerId, start: [x, y], additive: event.shiftKey };
-        return;
-      }
-      if (event.shiftKey) {
-        select([hit], true);
-        return;
-      }
-      if (!selection.includes(hit)) select([hit], false);
-      drag = { kind: "move", pointer: event.pointerId, last: player.toWorld(x, y), moved: false };
-    },
-    { capture: true },
-  );
+  const press = (event: PointerEvent) => {
+    const slot = session.selectedSlot;
+    if (slot === undefined || !session.editor.slotMesh(slot)) {
+      options.error("Select a slot with a mesh in the hierarchy to edit its vertices");
+      return;
+    }
+    const [x, y] = local(event);
+    if (event.altKey) {
+      const [wx, wy] = player.toWorld(x, y);
+      const change = session.run((e) => e.addVertex(slot, wx, wy));
+      if (change?.created !== undefined) selection = [change.created];
+      return;
+    }
+    const hit = nearest(x, y);
+    canvas.setPointerCapture(event.pointerId);
+    if (hit === undefined) {
+      drag = { kind: "box", pointer: event.pointerId, start: [x, y], additive: event.shiftKey };
+      return;
+    }
+    if (event.shiftKey) {
+      select([hit], true);
+      return;
+    }
+    if (!selection.includes(hit)) select([hit], false);
+    drag = { kind: "move", pointer: event.pointerId, last: player.toWorld(x, y), moved: false };
+  };
+  onCanvasPress(stage, canvas, options, () => active, press);
   stage.addEventListener(
     "pointermove",
     (event) => {
