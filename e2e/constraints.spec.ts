@@ -3,10 +3,18 @@
 // target in the viewport (the arm's end follows), undo exactly, flip the bend, scrub the
 // mix to 0 (the arm is back in its FK pose, pixel for pixel); bad selections are refused
 // with a message; Ctrl+drag rotates a bone, Shift snaps.
-import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
-import { PNG } from "pngjs";
-import { differingPixels, nextFrames, openEditor } from "./support";
+import {
+  blob,
+  boneOnScreen,
+  canvasDrag,
+  canvasPoint,
+  differingPixels,
+  openEditor,
+  pngOf,
+  type Rgb,
+  viewportShot,
+} from "./support";
 
 interface Ik {
   id: number;
@@ -51,67 +59,8 @@ const rig = (page: Page) =>
 const selection = (page: Page) =>
   page.evaluate(() => window.gelenk?.view.selection.map((i) => window.gelenk?.view.boneNames[i]));
 
-async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
-  // Away from the bones, so no hover highlight differs between pictures.
-  await page.mouse.move(2, 2);
-  await nextFrames(page);
-  const bytes = await page.locator("#viewport").screenshot();
-  const dir = `test-results/constraints-${info.project.name}`;
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/${name}.png`, bytes);
-  return PNG.sync.read(bytes);
-}
-
-type Rgb = [number, number, number];
-
-/** The number and centroid of pixels near `color` (the images are flat colours). */
-function blob(png: PNG, color: Rgb): { count: number; x: number; y: number } {
-  let count = 0;
-  let sx = 0;
-  let sy = 0;
-  for (let y = 0; y < png.height; y++) {
-    for (let x = 0; x < png.width; x++) {
-      const i = (y * png.width + x) * 4;
-      const d =
-        Math.abs(png.data[i] - color[0]) + Math.abs(png.data[i + 1] - color[1]) + Math.abs(png.data[i + 2] - color[2]);
-      if (d < 40) {
-        count++;
-        sx += x;
-        sy += y;
-      }
-    }
-  }
-  return { count, x: sx / Math.max(1, count), y: sy / Math.max(1, count) };
-}
-
-function pngOf(width: number, height: number, color: Rgb): number[] {
-  const png = new PNG({ width, height });
-  for (let i = 0; i < width * height; i++) png.data.set([...color, 255], i * 4);
-  return [...PNG.sync.write(png)];
-}
-
-/** A bone's origin on the canvas (CSS px). */
-function boneOnScreen(page: Page, name: string): Promise<[number, number]> {
-  return page.evaluate((name) => {
-    const player = window.gelenk?.player;
-    const p = player?.character.boneWorldPosition(name);
-    if (!player || !p) throw new Error(`no bone ${name}`);
-    return player.toScreen(p[0], p[1]);
-  }, name);
-}
-
-async function canvasPoint(page: Page, at: [number, number]): Promise<[number, number]> {
-  const box = await page.locator("#viewport").boundingBox();
-  if (!box) throw new Error("no viewport");
-  return [box.x + at[0], box.y + at[1]];
-}
-
-async function canvasDrag(page: Page, from: [number, number], to: [number, number]) {
-  await page.mouse.move(...(await canvasPoint(page, from)));
-  await page.mouse.down();
-  await page.mouse.move(...(await canvasPoint(page, to)), { steps: 8 });
-  await page.mouse.up();
-}
+const shot = (page: Page, info: TestInfo, name: string) =>
+  viewportShot(page, info, name, { dir: `test-results/constraints-${info.project.name}`, moveAway: true });
 
 async function canvasClick(page: Page, at: [number, number], shift = false) {
   if (shift) await page.keyboard.down("Shift");

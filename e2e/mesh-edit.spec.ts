@@ -2,24 +2,15 @@
 // slider regenerates it live (the wireframe and the triangle count change, one undo step
 // per drag), auto weights bind it to its bone and the one below, the weight brush paints
 // and the heat map follows; undo walks every step back, picture by picture.
-import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
-import { PNG } from "pngjs";
-import { differingPixels, nextFrames, openEditor } from "./support";
+import { differingPixels, nextFrames, openEditor, undoStep, viewportShot } from "./support";
 
 const SLOT = "thigh_left";
 /** Where the shots go (test-results/ unless GELENK_SHOTS names another folder). */
 const shots = (info: TestInfo) => `${process.env.GELENK_SHOTS ?? "test-results"}/mesh-edit-${info.project.name}`;
 
-async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
-  await nextFrames(page);
-  const bytes = await page.locator("#viewport").screenshot();
-  await info.attach(name, { body: bytes, contentType: "image/png" });
-  const dir = shots(info);
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/${name}.png`, bytes);
-  return PNG.sync.read(bytes);
-}
+const shot = (page: Page, info: TestInfo, name: string) =>
+  viewportShot(page, info, name, { dir: shots(info), attach: true });
 
 /** The editor calls this spec reads (beyond what globals.d.ts declares). */
 interface MeshEditor {
@@ -149,10 +140,7 @@ test("generate a mesh, change its padding, auto-weight it, paint weights; undo r
   expect(differingPixels(heat, repainted)).toBeGreaterThan(50);
 
   // Undo, step by step: each picture and document comes back exactly.
-  const undo = async () => {
-    await page.locator("#undo").click();
-    await nextFrames(page);
-  };
+  const undo = () => undoStep(page);
   await undo();
   expect((await json(page)) === afterWeights).toBe(true);
   expect(differingPixels(heat, await shot(page, info, "6-undo-paint"))).toBe(0);

@@ -2,11 +2,10 @@
 // that overlap, one in a group, one hidden, one half transparent) is dropped on the
 // viewport; its visible layers come in as images and slots on the root, drawn bottom layer
 // first, each where it was in the document; one undo removes the whole import.
-import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { initializeCanvas, type Layer, type Psd, writePsdBuffer } from "ag-psd";
 import { PNG } from "pngjs";
-import { nextFrames, openEditor } from "./support";
+import { blob as blobOf, dropFiles, openEditor, type Rgb, viewportShot } from "./support";
 
 // ag-psd makes image data through a canvas unless told how; Node has none (and needs none).
 initializeCanvas(
@@ -16,7 +15,6 @@ initializeCanvas(
   (width, height) => ({ width, height, data: new Uint8ClampedArray(width * height * 4) }) as ImageData,
 );
 
-type Rgb = [number, number, number];
 const RED: Rgb = [220, 40, 40];
 const GREEN: Rgb = [40, 200, 60];
 const BLUE: Rgb = [40, 80, 230];
@@ -102,23 +100,8 @@ function expectedBlobs(): Map<Rect, { count: number; x: number; y: number }> {
   return out;
 }
 
-/** The number and centroid of pixels near `color` (the layers are flat colours). */
-function blob(png: PNG, color: Rgb): { count: number; x: number; y: number } {
-  let [count, sx, sy] = [0, 0, 0];
-  for (let y = 0; y < png.height; y++) {
-    for (let x = 0; x < png.width; x++) {
-      const i = (y * png.width + x) * 4;
-      const d =
-        Math.abs(png.data[i] - color[0]) + Math.abs(png.data[i + 1] - color[1]) + Math.abs(png.data[i + 2] - color[2]);
-      if (d < 40) {
-        count++;
-        sx += x + 0.5;
-        sy += y + 0.5;
-      }
-    }
-  }
-  return { count, x: sx / Math.max(1, count), y: sy / Math.max(1, count) };
-}
+/** The number and centroid of pixels near `color` (the layers are flat colours), by pixel centres. */
+const blob = (png: PNG, color: Rgb) => blobOf(png, color, { offset: 0.5 });
 
 /**
  * Checks a shot of the viewport against the document: each colour shows where the document
@@ -164,28 +147,11 @@ async function showsLayers(page: Page, shot: PNG): Promise<void> {
   }
 }
 
-async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
-  await page.mouse.move(2, 2);
-  await nextFrames(page);
-  const bytes = await page.locator("#viewport").screenshot();
-  const dir = `test-results/psd-${info.project.name}`;
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/${name}.png`, bytes);
-  return PNG.sync.read(bytes);
-}
+const shot = (page: Page, info: TestInfo, name: string) =>
+  viewportShot(page, info, name, { dir: `test-results/psd-${info.project.name}`, moveAway: true });
 
-async function dropFile(page: Page, name: string, bytes: number[]): Promise<void> {
-  const transfer = await page.evaluateHandle(
-    ([name, bytes]) => {
-      const dt = new DataTransfer();
-      dt.items.add(new File([new Uint8Array(bytes)], name, { type: "image/vnd.adobe.photoshop" }));
-      return dt;
-    },
-    [name, bytes] as const,
-  );
-  await page.dispatchEvent("#viewport", "dragover", { dataTransfer: transfer });
-  await page.dispatchEvent("#viewport", "drop", { dataTransfer: transfer });
-}
+const dropFile = (page: Page, name: string, bytes: number[]) =>
+  dropFiles(page, "#viewport", [{ name, type: "image/vnd.adobe.photoshop", bytes }]);
 
 interface SlotState {
   name: string;

@@ -4,24 +4,15 @@
 // default skin for what the shown skin lacks (docs/format.md), so the new skin looks like
 // the default until the default loses the attachment: then the default skin draws the
 // slot no more and the new one still does. Undo walks each step back, picture by picture.
-import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
-import { PNG } from "pngjs";
-import { differingPixels, nextFrames, openEditor } from "./support";
+import { differingPixels, nextFrames, openEditor, undoStep, viewportShot } from "./support";
 
 const SLOT = "arm_left";
 const SKIN = "<b>alt</b>";
 const shots = (info: TestInfo) => `${process.env.GELENK_SHOTS ?? "test-results"}/skins-${info.project.name}`;
 
-async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
-  await nextFrames(page);
-  const bytes = await page.locator("#viewport").screenshot();
-  await info.attach(name, { body: bytes, contentType: "image/png" });
-  const dir = shots(info);
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/${name}.png`, bytes);
-  return PNG.sync.read(bytes);
-}
+const shot = (page: Page, info: TestInfo, name: string) =>
+  viewportShot(page, info, name, { dir: shots(info), attach: true });
 
 const json = (page: Page) => page.evaluate(() => window.gelenk?.session.editor.toJson() ?? "");
 const labels = (page: Page) => page.evaluate(() => window.gelenk?.session.editor.history().labels ?? []);
@@ -91,10 +82,7 @@ test("a new skin gets a slot's attachment, the default loses it; pixels follow t
   expect(differingPixels(without, await shot(page, info, "6-default-again"))).toBe(0);
 
   // Undo, step by step.
-  const undo = async () => {
-    await page.locator("#undo").click();
-    await nextFrames(page);
-  };
+  const undo = () => undoStep(page);
   await undo();
   expect((await json(page)) === afterAssign).toBe(true);
   await expect(box).toBeChecked();

@@ -3,23 +3,15 @@
 // order (a tree drag and "Bring forward"), each changing the pixels; the eye toggles hide
 // a slot and a bone's slots without a history entry; a locked bone is no longer picked by
 // a viewport click; undo walks every change back, picture by picture.
-import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { PNG } from "pngjs";
-import { differingPixels, nextFrames, openEditor } from "./support";
+import { differingPixels, nextFrames, openEditor, undoStep, viewportShot } from "./support";
 
 const SLOT = "arm_left";
 const shots = (info: TestInfo) => `${process.env.GELENK_SHOTS ?? "test-results"}/slots-${info.project.name}`;
 
-async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
-  await nextFrames(page);
-  const bytes = await page.locator("#viewport").screenshot();
-  await info.attach(name, { body: bytes, contentType: "image/png" });
-  const dir = shots(info);
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/${name}.png`, bytes);
-  return PNG.sync.read(bytes);
-}
+const shot = (page: Page, info: TestInfo, name: string) =>
+  viewportShot(page, info, name, { dir: shots(info), attach: true });
 
 /** Over the pixels that differ between two shots: how many, and the mean change of r, g, b. */
 function change(a: PNG, b: PNG): { count: number; r: number; g: number; b: number } {
@@ -183,10 +175,7 @@ test("tint, blend, blur and draw order change the pixels, one undo step each; ey
   expect((await labels(page)).length).toBe(5);
 
   // Undo, step by step: each document and picture comes back exactly.
-  const undo = async () => {
-    await page.locator("#undo").click();
-    await nextFrames(page);
-  };
+  const undo = () => undoStep(page);
   await undo();
   expect((await json(page)) === afterDrag).toBe(true);
   expect(differingPixels(behind, await shot(page, info, "11-undo-forward"))).toBe(0);

@@ -1,68 +1,22 @@
 // The rigging workspace (issue 7): import PNGs by dropping them, draw a three-bone arm with
 // the bone tool, attach the images, rotate the elbow, undo and redo; pan, zoom and Fit;
 // open a dropped .gelenk; delete a bone; the help overlay.
-import { mkdirSync, writeFileSync } from "node:fs";
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { PNG } from "pngjs";
-import { differingPixels, nextFrames, openEditor as open } from "./support";
+import {
+  blob,
+  boneOnScreen,
+  differingPixels,
+  dropFiles,
+  nextFrames,
+  openEditor as open,
+  pngOf,
+  type Rgb,
+  viewportShot,
+} from "./support";
 
-async function shot(page: Page, info: TestInfo, name: string): Promise<PNG> {
-  // Away from the bones, so no hover highlight differs between pictures.
-  await page.mouse.move(2, 2);
-  await nextFrames(page);
-  const bytes = await page.locator("#viewport").screenshot();
-  const dir = `test-results/workspace-${info.project.name}`;
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/${name}.png`, bytes);
-  return PNG.sync.read(bytes);
-}
-
-type Rgb = [number, number, number];
-
-/** The number and centroid of pixels near `color` (the images are flat colours). */
-function blob(png: PNG, color: Rgb): { count: number; x: number; y: number } {
-  let count = 0;
-  let sx = 0;
-  let sy = 0;
-  for (let y = 0; y < png.height; y++) {
-    for (let x = 0; x < png.width; x++) {
-      const i = (y * png.width + x) * 4;
-      const d =
-        Math.abs(png.data[i] - color[0]) + Math.abs(png.data[i + 1] - color[1]) + Math.abs(png.data[i + 2] - color[2]);
-      if (d < 40) {
-        count++;
-        sx += x;
-        sy += y;
-      }
-    }
-  }
-  return { count, x: sx / Math.max(1, count), y: sy / Math.max(1, count) };
-}
-
-function pngOf(width: number, height: number, color: Rgb): number[] {
-  const png = new PNG({ width, height });
-  for (let i = 0; i < width * height; i++) {
-    png.data.set([...color, 255], i * 4);
-  }
-  return [...PNG.sync.write(png)];
-}
-
-interface DroppedFile {
-  name: string;
-  type: string;
-  bytes: number[];
-}
-
-/** Drops files on `selector` as the browser does for files dragged from the desktop. */
-async function dropFiles(page: Page, selector: string, files: DroppedFile[]): Promise<void> {
-  const transfer = await page.evaluateHandle((list) => {
-    const dt = new DataTransfer();
-    for (const f of list) dt.items.add(new File([new Uint8Array(f.bytes)], f.name, { type: f.type }));
-    return dt;
-  }, files);
-  await page.dispatchEvent(selector, "dragover", { dataTransfer: transfer });
-  await page.dispatchEvent(selector, "drop", { dataTransfer: transfer });
-}
+const shot = (page: Page, info: TestInfo, name: string) =>
+  viewportShot(page, info, name, { dir: `test-results/workspace-${info.project.name}`, moveAway: true });
 
 const state = (page: Page) =>
   page.evaluate(() => {
@@ -70,16 +24,6 @@ const state = (page: Page) =>
     if (!e) throw new Error("no editor");
     return { bones: e.bones(), images: e.images(), slots: e.slots(), history: e.history() };
   });
-
-/** A bone's origin on the canvas (CSS px). */
-function boneOnScreen(page: Page, name: string): Promise<[number, number]> {
-  return page.evaluate((name) => {
-    const player = window.gelenk?.player;
-    const p = player?.character.boneWorldPosition(name);
-    if (!player || !p) throw new Error(`no bone ${name}`);
-    return player.toScreen(p[0], p[1]);
-  }, name);
-}
 
 async function canvasDrag(
   page: Page,
