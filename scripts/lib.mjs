@@ -105,9 +105,13 @@ export function ensureSystemPackages() {
   });
 }
 
-/** Builds the wasm flavors into web/core/dist/wasm/<flavor>/ (optimized with wasm-opt). */
+/**
+ * Builds the wasm flavors into web/core/dist/wasm/<flavor>/ (optimized with wasm-opt).
+ * `GELENK_WASM_FLAVORS=webgpu,webgl` builds only those (a quicker loop while developing).
+ */
 export function buildWasm() {
-  for (const flavor of flavors) {
+  const only = process.env.GELENK_WASM_FLAVORS?.split(",");
+  for (const flavor of flavors.filter((f) => !only || only.includes(f.name))) {
     step(`building the wasm core (${flavor.name})`);
     run("cargo", ["build", "--release", "--target", wasmTriple, "-p", "gelenk-wasm", ...flavor.features], {
       cwd: coreRs,

@@ -326,6 +326,7 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
     FileAnimation {
         name: name.to_owned(),
         duration: Some(duration),
+        fps: None,
         bones: timelines,
         slots: slot_timelines,
         deform: BTreeMap::new(),

@@ -2,7 +2,7 @@
 //! and (later) scripting build them the same way.
 
 use crate::ids::{BoneId, IkId, ImageId, SlotId};
-use gelenk_model::file::{BlendMode, IkBend, IkKind, Inherit};
+use gelenk_model::file::{BlendMode, FileAnimation, IkBend, IkKind, Inherit};
 use std::sync::Arc;
 
 /// Where a new bone starts: in world space (setup pose, y up) or in its parent's space.
@@ -286,6 +286,23 @@ pub enum Command {
         name: String,
         attachment: Option<(String, String)>,
     },
+    /// Replaces the animation of the same name with this one (its file form), or adds it.
+    SetAnimation {
+        animation: Box<FileAnimation>,
+    },
+    /// Renames an animation; blend spaces follow.
+    RenameAnimation {
+        animation: String,
+        name: String,
+    },
+    /// Deletes an animation and its points in blend spaces (an emptied space goes too).
+    DeleteAnimation {
+        animation: String,
+    },
+    /// Defines an event (no payload) that animations' event keys can name.
+    AddEvent {
+        name: String,
+    },
 }
 
 impl Command {
@@ -323,6 +340,10 @@ impl Command {
             Command::DeleteSkin { skin } => format!("Delete skin {skin}"),
             Command::SetSkinAttachment { skin, attachment: Some(_), .. } => format!("Add to skin {skin}"),
             Command::SetSkinAttachment { skin, attachment: None, .. } => format!("Remove from skin {skin}"),
+            Command::SetAnimation { animation } => format!("Edit animation {}", animation.name),
+            Command::RenameAnimation { name, .. } => format!("Rename animation to {name}"),
+            Command::DeleteAnimation { animation } => format!("Delete animation {animation}"),
+            Command::AddEvent { name } => format!("Add event {name}"),
         }
     }
 }

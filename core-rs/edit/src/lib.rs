@@ -5,6 +5,7 @@
 //! leaves a document that [`gelenk_model::Document::from_file`] accepts: the session
 //! validates after every command and keeps the validated [`Document`] for rendering.
 
+mod animations;
 mod cloth;
 mod command;
 mod error;
@@ -18,6 +19,7 @@ mod skins;
 mod state;
 mod vertices;
 
+pub use animations::parse_animation;
 pub use cloth::ClothView;
 pub use command::{
     BoneProps, BrushMode, ClothProps, Command, MeshData, MeshParams, Named, PinEdit, Placement, SlotProps, WeightEdit,
@@ -133,6 +135,12 @@ impl EditSession {
     /// The document as JSON (what a save writes, without the images).
     pub fn to_json(&self) -> String {
         serde_json::to_string(&self.state.file).unwrap_or_default()
+    }
+
+    /// One animation in its file form as JSON, or `None` when there is none of that name.
+    pub fn animation_json(&self, name: &str) -> Option<String> {
+        let animation = self.state.file.animations.iter().find(|a| a.name == name)?;
+        serde_json::to_string(animation).ok()
     }
 
     pub fn file(&self) -> &FileDocument {

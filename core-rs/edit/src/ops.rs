@@ -6,7 +6,7 @@ use crate::geometry::{local_from_world, setup_world, to_local_direction, to_loca
 use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
-use crate::{cloth, mesh, skins, vertices};
+use crate::{animations, cloth, mesh, skins, vertices};
 use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot};
 use gelenk_model::{Document, ImageAsset};
 use gelenk_pose::Affine;
@@ -40,6 +40,10 @@ pub(crate) fn sections(command: &Command) -> &'static [Section] {
         | Command::RenameSkin { .. }
         | Command::DeleteSkin { .. }
         | Command::SetSkinAttachment { .. } => &[Skins],
+        Command::SetAnimation { .. }
+        | Command::RenameAnimation { .. }
+        | Command::DeleteAnimation { .. }
+        | Command::AddEvent { .. } => &[Animations],
     }
 }
 
@@ -95,6 +99,12 @@ pub(crate) fn run(state: &mut State, doc: &Document, command: Command) -> Result
         Command::SetSkinAttachment { skin, slot, name, attachment } => {
             skins::set_skin_attachment(state, &skin, slot, name, attachment)
         }
+        Command::SetAnimation { animation } => animations::set_animation(state, *animation).map(|()| None),
+        Command::RenameAnimation { animation, name } => {
+            animations::rename_animation(state, &animation, name).map(|()| None)
+        }
+        Command::DeleteAnimation { animation } => animations::delete_animation(state, &animation).map(|()| None),
+        Command::AddEvent { name } => animations::add_event(state, name).map(|()| None),
     }
 }
 

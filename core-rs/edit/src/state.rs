@@ -2,7 +2,9 @@
 //! that travel alongside each list. Undo works on whole sections of it (see `history.rs`).
 
 use crate::ids::{AttachmentId, BoneId, IdSource, IkId, ImageId, SlotId};
-use gelenk_model::file::{FileAnimation, FileBone, FileCloth, FileDocument, FileIk, FileImage, FileSkin, FileSlot};
+use gelenk_model::file::{
+    FileAnimation, FileBlendSpace, FileBone, FileCloth, FileDocument, FileEvent, FileIk, FileImage, FileSkin, FileSlot,
+};
 use std::sync::Arc;
 
 /// An attachment's id and where it lives (slots by id: slot renames do not touch it).
@@ -37,6 +39,7 @@ pub enum Section {
     Images,
     Ik,
     Cloth,
+    /// The animations with the event definitions and blend spaces that refer to them.
     Animations,
 }
 
@@ -49,7 +52,7 @@ pub(crate) enum Snapshot {
     Images(Vec<FileImage>, Vec<Arc<[u8]>>, Vec<ImageId>),
     Ik(Vec<FileIk>, Vec<IkId>),
     Cloth(Vec<FileCloth>),
-    Animations(Vec<FileAnimation>),
+    Animations(Vec<FileAnimation>, Vec<FileEvent>, Vec<FileBlendSpace>),
 }
 
 impl Snapshot {
@@ -100,7 +103,7 @@ impl State {
             Section::Images => Snapshot::Images(f.images.clone(), self.pngs.clone(), self.image_ids.clone()),
             Section::Ik => Snapshot::Ik(f.ik.clone(), self.ik_ids.clone()),
             Section::Cloth => Snapshot::Cloth(f.cloth.clone()),
-            Section::Animations => Snapshot::Animations(f.animations.clone()),
+            Section::Animations => Snapshot::Animations(f.animations.clone(), f.events.clone(), f.blend_spaces.clone()),
         }
     }
 
@@ -113,7 +116,7 @@ impl State {
             Snapshot::Images(i, p, ids) => (f.images, self.pngs, self.image_ids) = (i, p, ids),
             Snapshot::Ik(k, ids) => (f.ik, self.ik_ids) = (k, ids),
             Snapshot::Cloth(c) => f.cloth = c,
-            Snapshot::Animations(a) => f.animations = a,
+            Snapshot::Animations(a, e, b) => (f.animations, f.events, f.blend_spaces) = (a, e, b),
         }
     }
 

@@ -6,8 +6,8 @@
 
 mod common;
 
-use common::{arm, arm_without_ik, assert_loads, png, slot_on_upper};
-use gelenk_edit::{BoneId, ClothProps, Command, EditError, EditSession, MeshData, PinEdit, SlotId};
+use common::{arm, arm_without_ik, assert_loads, png, refused, slot_on_upper};
+use gelenk_edit::{BoneId, ClothProps, Command, EditSession, MeshData, PinEdit, SlotId};
 use std::sync::Arc;
 
 /// A 20×20 square on the upper arm: its outline (8 vertices, anticlockwise from the
@@ -50,14 +50,6 @@ fn area(s: &EditSession, slot: SlotId) -> f32 {
 
 fn close(a: [f32; 2], b: [f32; 2]) -> bool {
     (a[0] - b[0]).abs() < 1e-3 && (a[1] - b[1]).abs() < 1e-3
-}
-
-/// `command` is refused and changes nothing.
-fn refused(s: &mut EditSession, command: Command) -> EditError {
-    let before = s.to_json();
-    let e = s.apply(command).unwrap_err();
-    assert_eq!(s.to_json(), before);
-    e
 }
 
 /// Undo gives back `before`; redo gives back the edit.

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{arm, assert_loads};
+use common::{arm, assert_loads, refused};
 use gelenk_edit::{Command, EditError, EditSession, Section, SlotId};
 
 fn add(s: &mut EditSession, name: &str) {
@@ -18,14 +18,6 @@ fn put(skin: &str, slot: SlotId, name: &str, from: Option<(&str, &str)>) -> Comm
         name: name.into(),
         attachment: from.map(|(a, b)| (a.into(), b.into())),
     }
-}
-
-/// Applies a command that must be refused and checks that nothing changed.
-fn refused(s: &mut EditSession, command: Command) -> EditError {
-    let (json, version, steps) = (s.to_json(), s.version(), s.history().labels.len());
-    let e = s.apply(command).unwrap_err();
-    assert_eq!((s.to_json(), s.version(), s.history().labels.len()), (json, version, steps));
-    e
 }
 
 fn names(s: &EditSession) -> Vec<String> {

@@ -10,12 +10,14 @@ use gelenk_edit::{
     BoneId, BoneProps, BrushMode, ClothProps, Command, EditSession, IkId, ImageId, MeshData, MeshParams, Named,
     PinEdit, Placement, SlotId, SlotProps, WeightEdit,
 };
-use gelenk_model::file::{BlendMode, IkBend, IkKind};
+use gelenk_model::file::{
+    BlendMode, CurveName, FileAnimation, FileBoneTimelines, FileCurve, FileEventKey, FileValueKey, IkBend, IkKind,
+};
 use proptest::prelude::*;
 use std::sync::Arc;
 
 const NAMES: &[&str] =
-    &["root", "upper", "fore", "hand", "target", "a", "b", "<img src=x onerror=alert(1)>", "", " ", "arm"];
+    &["root", "upper", "fore", "hand", "target", "a", "b", "<img src=x onerror=alert(1)>", "", " ", "arm", "wave"];
 
 #[derive(Debug, Clone)]
 enum Op {
@@ -47,6 +49,10 @@ enum Op {
     RenameSkin { which: u8, name: u8 },
     DeleteSkin { which: u8 },
     SkinAttachment { skin: u8, slot: u8, name: u8, from: u8, remove: bool },
+    SetAnimation { name: u8, bone: u8, time: f32, value: f32, stepped: bool, event: u8 },
+    RenameAnimation { which: u8, name: u8 },
+    DeleteAnimation { which: u8 },
+    AddEvent { name: u8 },
     Begin,
     Commit,
     Cancel,
@@ -112,6 +118,12 @@ fn op() -> impl Strategy<Value = Op> {
             from,
             remove
         }),
+        (sel(), sel(), number(), number(), any::<bool>(), sel()).prop_map(
+            |(name, bone, time, value, stepped, event)| Op::SetAnimation { name, bone, time, value, stepped, event }
+        ),
+        (sel(), sel()).prop_map(|(which, name)| Op::RenameAnimation { which, name }),
+        sel().prop_map(|which| Op::DeleteAnimation { which }),
+        sel().prop_map(|name| Op::AddEvent { name }),
         Just(Op::Begin),
         Just(Op::Commit),
         Just(Op::Cancel),
@@ -322,6 +334,35 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
             let attachment = (!remove).then(|| (skin(from), pick_name(from / 7)));
             Command::SetSkinAttachment { skin: skin(k), slot, name: pick_name(n), attachment }
         }
+        Op::SetAnimation { name: n, bone: b, time, value, stepped, event } => {
+            // A rotate key on a bone (or on one that does not exist), maybe with an event key.
+            let bone_name = s.file().bones.get(b as usize % 6).map_or("nope".to_owned(), |b| b.name.clone());
+            let curve = if stepped { FileCurve::Named(CurveName::Stepped) } else { FileCurve::Linear };
+            let key = FileValueKey { time, value, curve };
+            let timelines = FileBoneTimelines { rotate: vec![key], ..FileBoneTimelines::default() };
+            let events = (event % 3 == 0).then(|| FileEventKey {
+                time: 0.0,
+                name: name(event),
+                int: None,
+                float: None,
+                string: None,
+            });
+            let animation = FileAnimation {
+                name: name(n),
+                duration: None,
+                fps: None,
+                bones: [(bone_name, timelines)].into(),
+                slots: Default::default(),
+                deform: Default::default(),
+                draw_order: Vec::new(),
+                events: events.into_iter().collect(),
+                ik: Default::default(),
+            };
+            Command::SetAnimation { animation: Box::new(animation) }
+        }
+        Op::RenameAnimation { which, name: n } => Command::RenameAnimation { animation: name(which), name: name(n) },
+        Op::DeleteAnimation { which } => Command::DeleteAnimation { animation: name(which) },
+        Op::AddEvent { name: n } => Command::AddEvent { name: name(n) },
         Op::Begin => return s.begin("drag"),
         Op::Commit => return s.commit().map(|_| ()),
         Op::Cancel => return s.cancel().map(|_| ()),

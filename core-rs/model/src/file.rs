@@ -300,6 +300,10 @@ pub struct FileAnimation {
     /// Length in seconds; defaults to the time of the last key.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub duration: Option<f32>,
+    /// Frames per second of the editor's frame grid (keys snap to it); 30 when absent.
+    /// Runtimes ignore it: keys are in seconds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fps: Option<f32>,
     /// Bone name → its timelines.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub bones: BTreeMap<String, FileBoneTimelines>,

@@ -22,6 +22,8 @@ const MAX_INFLUENCES: usize = 4;
 const MAX_MAGNITUDE: f32 = 1e6;
 /// More problems than this are summarised, so a broken file gives a readable message.
 const MAX_PROBLEMS: usize = 50;
+/// Highest frame rate an animation may declare for the editor's frame grid.
+const MAX_FPS: f32 = 1000.0;
 
 /// Name → index maps that animations refer through.
 struct Names<'a> {
@@ -753,6 +755,9 @@ impl<'a> Validator<'a> {
         let duration = anim.duration.unwrap_or(last_key);
         if !duration.is_finite() || duration < 0.0 {
             self.problem(format!("{base}.duration"), format!("{duration}; it must be finite and not negative"));
+        }
+        if let Some(fps) = anim.fps.filter(|f| !(f.is_finite() && *f > 0.0 && *f <= MAX_FPS)) {
+            self.problem(format!("{base}.fps"), format!("{fps}; it must be above 0 and at most {MAX_FPS}"));
         }
         let mut deform = Vec::new();
         for (slot_name, meshes) in &anim.deform {

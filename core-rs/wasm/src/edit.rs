@@ -377,6 +377,46 @@ impl Editor {
         self.run(Command::SetSkinAttachment { skin, slot: SlotId(slot), name, attachment })
     }
 
+    // --- animations ---
+
+    /// Adds or replaces (by its "name") one animation, given as the JSON of one entry of
+    /// the document's "animations" (docs/format.md); validated with the whole document, so
+    /// a bad key is refused with its path and nothing changes.
+    #[wasm_bindgen(js_name = setAnimation)]
+    pub fn set_animation(&mut self, animation: &str) -> Result<EditorChange, JsError> {
+        let animation = gelenk_edit::parse_animation(animation).map_err(js_err)?;
+        self.run(Command::SetAnimation { animation: Box::new(animation) })
+    }
+
+    /// Renames an animation (blend spaces follow).
+    #[wasm_bindgen(js_name = renameAnimation)]
+    pub fn rename_animation(&mut self, animation: String, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::RenameAnimation { animation, name })
+    }
+
+    /// Deletes an animation and its points in blend spaces.
+    #[wasm_bindgen(js_name = deleteAnimation)]
+    pub fn delete_animation(&mut self, animation: String) -> Result<EditorChange, JsError> {
+        self.run(Command::DeleteAnimation { animation })
+    }
+
+    /// Defines an event (no payload) for animations' event keys.
+    #[wasm_bindgen(js_name = addEvent)]
+    pub fn add_event(&mut self, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::AddEvent { name })
+    }
+
+    /// One animation's JSON as in the file, or undefined.
+    pub fn animation(&self, name: &str) -> Option<String> {
+        self.session.animation_json(name)
+    }
+
+    /// The events the document defines.
+    #[wasm_bindgen(js_name = eventNames)]
+    pub fn event_names(&self) -> Vec<String> {
+        self.session.file().events.iter().map(|e| e.name.clone()).collect()
+    }
+
     // --- IK ---
 
     /// `kind`: "aim" (one bone), "twoBone" (parent and child) or "ccd" (a chain).

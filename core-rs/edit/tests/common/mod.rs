@@ -2,7 +2,7 @@
 //! target, a region and a weighted mesh, an animation keying bones, slots, draw order and IK.
 #![allow(dead_code)]
 
-use gelenk_edit::{Command, EditSession, ImageId, SlotId};
+use gelenk_edit::{Command, EditError, EditSession, ImageId, SlotId};
 use gelenk_model::file::FileDocument;
 use gelenk_model::Document;
 use std::sync::Arc;
@@ -90,4 +90,13 @@ pub fn slot_on_upper(s: &mut EditSession, name: &str, png: Vec<u8>) -> SlotId {
         .created
         .unwrap();
     SlotId(slot)
+}
+
+/// Applies a command that must be refused and checks that it changed nothing (document,
+/// version, history).
+pub fn refused(s: &mut EditSession, command: Command) -> EditError {
+    let (json, version, steps) = (s.to_json(), s.version(), s.history().labels.len());
+    let e = s.apply(command).unwrap_err();
+    assert_eq!((s.to_json(), s.version(), s.history().labels.len()), (json, version, steps));
+    e
 }
