@@ -1,6 +1,8 @@
 // The editor's "Preview" panel drives the character's mixer: a masked layer, a blend
 // space and crossfades really change the pose the core computes.
+import { readFileSync } from "node:fs";
 import { expect, type Page, test } from "@playwright/test";
+import { dropFiles } from "./support.js";
 
 type Point = [number, number];
 type Pose = Record<string, Point>;
@@ -16,8 +18,11 @@ async function openEditor(page: Page): Promise<void> {
   expect(errors).toEqual([]);
 }
 
-function modeRadio(page: Page, name: string) {
-  return page.getByRole("radio", { name, exact: true });
+/** A preset of the mixer panel (the demo's set-ups). */
+async function preset(page: Page, name: string): Promise<void> {
+  const button = page.getByRole("group", { name: "Presets" }).getByRole("button", { name, exact: true });
+  await button.click();
+  await expect(button).toHaveAttribute("aria-pressed", "true");
 }
 
 async function pause(page: Page): Promise<void> {
@@ -47,6 +52,20 @@ async function poseAt(page: Page, seconds: number, bones: string[]): Promise<Pos
   }, bones);
 }
 
+/** Seeks to 0.25 and reads the bones' local rotations (after the mixer) in degrees. */
+async function rotations(page: Page, bones: string[]): Promise<number[]> {
+  await poseAt(page, 0.25, []);
+  return page.evaluate(
+    (names) =>
+      names.map((name) => {
+        const local = window.gelenk?.player.character.boneLocal(name);
+        if (!local) throw new Error(`no bone ${name}`);
+        return local[2];
+      }),
+    bones,
+  );
+}
+
 function distance(a: Point, b: Point): number {
   return Math.hypot(a[0] - b[0], a[1] - b[1]);
 }
@@ -56,14 +75,16 @@ test("the layered mode raises the right hand while the body walks", async ({ pag
   await pause(page);
   const bones = ["hand_right", "head", "torso", ...LEG_BONES];
 
-  await modeRadio(page, "Walk + wave (layered)").check();
+  await preset(page, "Walk + wave (layered)");
   await expect(page.getByRole("slider", { name: "Layer 1 weight" })).toHaveValue("1");
-  await expect(page.getByRole("checkbox", { name: "Additive" })).not.toBeChecked();
+  await expect(page.getByRole("checkbox", { name: "Layer 1 additive" })).not.toBeChecked();
+  await expect(page.getByRole("combobox", { name: "Layer 1 plays" })).toHaveValue("wave");
+  await expect(page.locator("#mixer-mask-1")).toHaveText("Mask: upper_arm_right + children");
   const layered = await poseAt(page, 0.25, bones);
   expect(layered.hand_right[1]).toBeGreaterThan(layered.head[1]);
 
   // Back to plain walk: layer 1 is cleared, the arm swings low again.
-  await modeRadio(page, "Walk").check();
+  await preset(page, "Walk");
   await expect(page.getByRole("slider", { name: "Layer 1 weight" })).toBeHidden();
   const walk = await poseAt(page, 0.25, bones);
   expect(walk.hand_right[1]).toBeLessThan(walk.torso[1]);
@@ -74,7 +95,7 @@ test("the layered mode raises the right hand while the body walks", async ({ pag
 test("the blend mode's speed slider moves the legs from walk to run", async ({ page }) => {
   await openEditor(page);
   await pause(page);
-  await modeRadio(page, "Walk ↔ run (blend)").check();
+  await preset(page, "Walk ↔ run (blend)");
   const slider = page.getByRole("slider", { name: "speed" });
   await expect(slider).toHaveValue("0");
   const slow = await poseAt(page, 0.25, LEG_BONES);
@@ -82,7 +103,7 @@ test("the blend mode's speed slider moves the legs from walk to run", async ({ p
   await slider.focus();
   await page.keyboard.press("End");
   await expect(slider).toHaveValue("1");
-  await expect(page.locator("output[for=preview-speed]")).toHaveText("1.00");
+  await expect(page.locator("output[for=mixer-param-0-speed]")).toHaveText("1.00");
   const fast = await poseAt(page, 0.25, LEG_BONES);
   const moved = Math.max(...LEG_BONES.map((bone) => distance(slow[bone], fast[bone])));
   expect(moved).toBeGreaterThan(5);
@@ -92,31 +113,174 @@ test("the blend mode's speed slider moves the legs from walk to run", async ({ p
     input.value = "0.5";
     input.dispatchEvent(new Event("input", { bubbles: true }));
   });
-  await expect(page.locator("output[for=preview-speed]")).toHaveText("0.50");
+  await expect(page.locator("output[for=mixer-param-0-speed]")).toHaveText("0.50");
   const half = await poseAt(page, 0.25, LEG_BONES);
   expect(distance(half.foot_left, slow.foot_left)).toBeGreaterThan(1);
   expect(distance(half.foot_left, fast.foot_left)).toBeGreaterThan(1);
+
+  // Sampled in steps of 0.25 the legs move every step, and no step jumps: continuous.
+  const samples: Pose[] = [];
+  for (const value of ["0", "0.25", "0.5", "0.75", "1"]) {
+    await slider.evaluate((input: HTMLInputElement, v) => {
+      input.value = v;
+      input.dispatchEvent(new Event("input", { bubbles: true }));
+    }, value);
+    samples.push(await poseAt(page, 0.25, LEG_BONES));
+  }
+  const legMove = (a: Pose, b: Pose) => Math.max(...LEG_BONES.map((bone) => distance(a[bone], b[bone])));
+  for (let i = 1; i < samples.length; i++) {
+    const step = legMove(samples[i - 1], samples[i]);
+    expect(step).toBeGreaterThan(0.2);
+    expect(step).toBeLessThan(0.75 * moved);
+  }
 });
 
-test("the crossfade buttons switch layer 0", async ({ page }) => {
+test("the crossfade test switches layer 0 to the next animation", async ({ page }) => {
   await openEditor(page);
   await pause(page);
-  await modeRadio(page, "Crossfade").check();
   const mix = page.getByRole("spinbutton", { name: "Mix duration (s)" });
   await expect(mix).toHaveValue("0.3");
   // Paused, a crossfade would stay half done: fade over no time at all.
   await mix.fill("0");
-  const wave = page.getByRole("button", { name: "wave", exact: true });
-  await wave.click();
-  await expect(wave).toHaveAttribute("aria-pressed", "true");
-  await expect(page.getByRole("button", { name: "walk", exact: true })).toHaveAttribute("aria-pressed", "false");
+  await page.getByRole("combobox", { name: "Next animation" }).selectOption("wave");
+  await page.getByRole("button", { name: "Switch", exact: true }).click();
+  await expect(page.getByRole("combobox", { name: "Layer 0 plays" })).toHaveValue("wave");
+  await expect(page.getByRole("combobox", { name: "Next animation" })).toHaveValue("wave");
   const pose = await poseAt(page, 0.25, ["hand_right", "head"]);
   expect(pose.hand_right[1]).toBeGreaterThan(pose.head[1]);
 });
 
+test("a layer added by hand, masked to the selected bones, then cleared", async ({ page }) => {
+  await openEditor(page);
+  await pause(page);
+  const bones = ["hand_right", "forearm_right", "head", ...LEG_BONES];
+  const walk = await poseAt(page, 0.25, bones);
+  await page.getByRole("button", { name: "Add layer" }).click();
+  const layer = page.getByRole("listitem", { name: "Layer 1" });
+  await expect(layer).toBeVisible();
+  await page.getByRole("combobox", { name: "Layer 1 plays" }).selectOption("run");
+  // Unmasked at weight 1, the run replaces the walk everywhere: the legs run.
+  const run = await poseAt(page, 0.25, bones);
+  const legMove = (a: Pose, b: Pose) => Math.max(...LEG_BONES.map((bone) => distance(a[bone], b[bone])));
+  expect(legMove(run, walk)).toBeGreaterThan(2);
+  expect(distance(run.hand_right, walk.hand_right)).toBeGreaterThan(1);
+  // The tree's selection becomes the mask: the right arm runs, the legs walk.
+  await page.locator(".tree-row[data-bone-id]", { hasText: "upper_arm_right" }).first().click();
+  await expect
+    .poll(() => page.evaluate(() => window.gelenk?.view.selection.map((i) => window.gelenk?.view.boneNames[i])))
+    .toEqual(["upper_arm_right"]);
+  await page.getByRole("button", { name: "Mask layer 1 to the selected bones" }).click();
+  await expect(page.locator("#mixer-mask-1")).toHaveText("Mask: upper_arm_right + children");
+  const masked = await poseAt(page, 0.25, bones);
+  expect(legMove(masked, walk)).toBeLessThan(0.01);
+  // The arm's own (local) rotations are the run's.
+  const arm = ["upper_arm_right", "forearm_right"];
+  const runArm = await rotations(page, arm);
+  await page.getByRole("button", { name: "Remove layer 1" }).click();
+  const walkArm = await rotations(page, arm);
+  expect(Math.abs(walkArm[0] - runArm[0]) + Math.abs(walkArm[1] - runArm[1])).toBeGreaterThan(5);
+  await page.getByRole("button", { name: "Add layer" }).click();
+  await page.getByRole("combobox", { name: "Layer 1 plays" }).selectOption("run");
+  await page.getByRole("button", { name: "Mask layer 1 to the selected bones" }).click();
+  expect(await rotations(page, arm)).toEqual(runArm);
+  // Without its children the mask takes the upper arm alone: the forearm walks.
+  await page.getByRole("checkbox", { name: "Layer 1 mask includes children" }).uncheck();
+  await expect(page.locator("#mixer-mask-1")).toHaveText("Mask: upper_arm_right only");
+  const upperOnly = await rotations(page, arm);
+  expect(upperOnly[0]).toBeCloseTo(runArm[0], 3);
+  expect(upperOnly[1]).toBeCloseTo(walkArm[1], 3);
+  // Cleared, the whole body runs again; removed, the walk is back exactly.
+  await page.getByRole("button", { name: "Clear layer 1's mask" }).click();
+  await expect(page.locator("#mixer-mask-1")).toHaveText("Mask: all bones");
+  const cleared = await poseAt(page, 0.25, bones);
+  expect(legMove(cleared, run)).toBeLessThan(0.01);
+  await page.getByRole("button", { name: "Remove layer 1" }).click();
+  await expect(layer).toBeHidden();
+  const back = await poseAt(page, 0.25, bones);
+  for (const bone of bones) expect(distance(back[bone], walk[bone])).toBeLessThan(0.01);
+});
+
+/**
+ * The demo with a 2D blend space "aim" over parameters aimX and aimY: walk at (0, 0), run
+ * at (1, 0), wave at (0, 1). The demo's own space is 1D. Written into the container's JSON
+ * chunk (the first; docs/format.md), the image chunks kept as they are.
+ */
+function demoWith2dSpace(): number[] {
+  const bytes = readFileSync("public/demo/hero.gelenk");
+  const length = bytes.readUInt32LE(20);
+  const doc = JSON.parse(bytes.subarray(24, 24 + length).toString("utf8"));
+  doc.blendSpaces.push({
+    name: "aim",
+    parameters: ["aimX", "aimY"],
+    points: [
+      { animation: "walk", at: [0, 0] },
+      { animation: "run", at: [1, 0] },
+      { animation: "wave", at: [0, 1] },
+    ],
+  });
+  const json = Buffer.from(JSON.stringify(doc), "utf8");
+  const size = Buffer.alloc(4);
+  size.writeUInt32LE(json.length);
+  return [...Buffer.concat([bytes.subarray(0, 20), size, json, bytes.subarray(24 + length)])];
+}
+
+test("a 2D blend space plays on a layer, its point dragged on the pad", async ({ page }, info) => {
+  await openEditor(page);
+  await pause(page);
+  await dropFiles(page, ".stage", [{ name: "aim.gelenk", type: "application/octet-stream", bytes: demoWith2dSpace() }]);
+  await expect.poll(() => page.evaluate(() => window.gelenk?.player.project.blendSpaceNames())).toContain("aim");
+  await page.getByRole("combobox", { name: "Layer 0 plays" }).selectOption("aim");
+  const pad = page.locator("#mixer-pad-0");
+  await expect(pad).toBeVisible();
+  await expect(pad.locator(".mixer-pad-dot")).toHaveCount(3);
+  await expect(pad.locator(".mixer-pad-label")).toHaveText(["walk", "run", "wave"]);
+  const output = page.locator("output[for=mixer-pad-0]");
+  await expect(output).toHaveText("aimX 0.00 · aimY 0.00");
+  await pad.scrollIntoViewIfNeeded();
+  const box = await pad.boundingBox();
+  if (!box) throw new Error("no pad");
+  // The pad spans 8–92 % of its box on both axes, y up.
+  const at = (x: number, y: number): [number, number] => [
+    box.x + ((8 + 84 * x) / 100) * box.width,
+    box.y + ((92 - 84 * y) / 100) * box.height,
+  ];
+  const bones = ["hand_right", "head", ...LEG_BONES];
+  const walk = await poseAt(page, 0.25, bones);
+  // Drag the point from walk to run: the legs follow all the way.
+  await page.mouse.move(...at(0, 0));
+  await page.mouse.down();
+  await page.mouse.move(...at(0.5, 0), { steps: 4 });
+  await expect(output).toHaveText("aimX 0.50 · aimY 0.00");
+  const half = await poseAt(page, 0.25, bones);
+  await page.mouse.move(...at(1, 0), { steps: 4 });
+  await page.mouse.up();
+  await expect(output).toHaveText("aimX 1.00 · aimY 0.00");
+  const run = await poseAt(page, 0.25, bones);
+  const legMove = (a: Pose, b: Pose) => Math.max(...LEG_BONES.map((bone) => distance(a[bone], b[bone])));
+  expect(legMove(walk, run)).toBeGreaterThan(5);
+  expect(legMove(walk, half)).toBeGreaterThan(1);
+  expect(legMove(half, run)).toBeGreaterThan(1);
+  // Up to the wave: the right hand rises over the head.
+  await page.mouse.click(...at(0, 1));
+  await expect(output).toHaveText("aimX 0.00 · aimY 1.00");
+  const wave = await poseAt(page, 0.25, bones);
+  expect(wave.hand_right[1]).toBeGreaterThan(wave.head[1]);
+  // The keyboard moves the point too.
+  await pad.focus();
+  await page.keyboard.press("ArrowRight");
+  await expect(output).toHaveText("aimX 0.05 · aimY 1.00");
+  await info.attach("pad", {
+    body: await page.getByRole("region", { name: "Preview" }).screenshot(),
+    contentType: "image/png",
+  });
+  await page
+    .getByRole("region", { name: "Preview" })
+    .screenshot({ path: `test-results/mixer-${info.project.name}/pad.png` });
+});
+
 test("a screenshot of the editor with the preview panel", async ({ page }, info) => {
   await openEditor(page);
-  await modeRadio(page, "Walk + wave (layered)").check();
+  await preset(page, "Walk + wave (layered)");
   await page.waitForFunction((n) => (window.gelenk?.player.frames ?? 0) > n + 2, await framesNow(page));
   // The panel has its own column: it does not cover the viewport, which fits the character.
   const canvas = await page.locator("#viewport").boundingBox();
@@ -129,7 +293,12 @@ test("a screenshot of the editor with the preview panel", async ({ page }, info)
   expect(rect.x + rect.width).toBeLessThan(canvas.width);
   expect(rect.y).toBeGreaterThan(0);
   expect(rect.y + rect.height).toBeLessThan(canvas.height);
-  await info.attach("editor", { body: await page.screenshot(), contentType: "image/png" });
+  const shot = await page.screenshot({ path: `test-results/mixer-${info.project.name}/editor.png` });
+  await info.attach("editor", { body: shot, contentType: "image/png" });
+  // And the panel itself, scrolled into view: layer 0 walks, layer 1 waves masked.
+  await page.getByRole("listitem", { name: "Layer 1" }).scrollIntoViewIfNeeded();
+  const panelShot = await page.screenshot({ path: `test-results/mixer-${info.project.name}/panel.png` });
+  await info.attach("panel", { body: panelShot, contentType: "image/png" });
 });
 
 function framesNow(page: Page): Promise<number> {

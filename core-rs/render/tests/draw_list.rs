@@ -159,3 +159,54 @@ fn blurred_slots_get_batches_of_their_own() {
     let blurs: Vec<_> = built(&doc, &instance).batches.iter().map(|b| (b.blur, b.index_count)).collect();
     assert_eq!(blurs, [(0.0, 18), (4.0, 6)]);
 }
+
+#[test]
+fn ghosts_are_tinted_premultiplied_drawn_normal_and_sharp_and_merge_like_the_main_list() {
+    let doc = tinted_and_blurred();
+    let instance = Instance::new(&doc);
+    let plain = built(&doc, &instance);
+    let mut ghosts = DrawList::new();
+    let tint = [1.0, 0.5, 0.25, 0.5];
+    ghosts.add_ghost(&doc, &instance, tint);
+    ghosts.add_ghost(&doc, &instance, tint);
+    // Two ghosts of four slots on one image: one batch, normal and sharp (the slots' blur
+    // is dropped), where the plain list splits the blurred slots apart.
+    assert_eq!(ghosts.batches.len(), 1, "{:?}", ghosts.batches);
+    assert_eq!((ghosts.batches[0].blend, ghosts.batches[0].blur), (BlendMode::Normal, 0.0));
+    assert_eq!(ghosts.indices.len(), 2 * plain.indices.len());
+    for (ghost, original) in ghosts.vertices.iter().zip(&plain.vertices) {
+        let [r, g, b, a] = original.color;
+        assert_eq!(ghost.color, [r * 0.5, g * 0.25, b * 0.125, a * 0.5], "colour × premultiplied tint");
+        let [dr, dg, db] = original.dark;
+        assert_eq!(ghost.dark, [dr, dg * 0.5, db * 0.25], "dark × straight tint (the shader adds the alpha)");
+        assert_eq!((ghost.position, ghost.uv), (original.position, original.uv));
+    }
+    // No alpha: nothing.
+    let mut none = DrawList::new();
+    none.add_ghost(&doc, &instance, [1.0, 0.0, 0.0, 0.0]);
+    none.add_ghost(&doc, &instance, [1.0, 0.0, 0.0, f32::NAN]);
+    assert!(none.vertices.is_empty() && none.batches.is_empty());
+
+    // Ghosts first, then the character: the character's triangles follow, offset past the
+    // ghosts' vertices, and its first (normal, sharp) slot joins the ghosts' batch.
+    let mut frame = DrawList::new();
+    frame.append(&ghosts);
+    frame.add(&doc, &instance);
+    assert_eq!(frame.vertices.len(), ghosts.vertices.len() + plain.vertices.len());
+    let offset = ghosts.vertices.len() as u32;
+    let tail = &frame.indices[ghosts.indices.len()..];
+    assert!(tail.iter().zip(&plain.indices).all(|(&i, &j)| i == j + offset));
+    assert_eq!(frame.batches.len(), plain.batches.len());
+    assert_eq!(frame.batches[0].index_count, ghosts.batches[0].index_count + plain.batches[0].index_count);
+    // Appending a whole list merges as building it would.
+    let mut twice = DrawList::new();
+    twice.append(&plain);
+    twice.append(&plain);
+    let mut built_twice = DrawList::new();
+    built_twice.add(&doc, &instance);
+    built_twice.add(&doc, &instance);
+    assert_eq!(
+        (twice.vertices, twice.indices, twice.batches),
+        (built_twice.vertices, built_twice.indices, built_twice.batches)
+    );
+}

@@ -672,3 +672,62 @@ fn browser_cases_are_current() {
         "stale or missing browser inputs {stale:?}: run GELENK_UPDATE_GOLDEN=1 cargo test -p gelenk-render --test golden"
     );
 }
+
+const GHOST_SIZE: (u32, u32) = (128, 64);
+const GHOST_CLEAR: f32 = 0.1;
+
+/// Onion skin: an orange square sliding from x = −32 to 32, drawn at its middle (x = 0)
+/// over a red ghost of its start and a green ghost of its end. The ghosts show where the
+/// character does not cover them, as the square multiplied by their premultiplied tint.
+#[test]
+fn tinted_ghosts_under_the_character() {
+    let doc = load_json(
+        r#"{
+      "format": "gelenk", "version": 1, "name": "ghosts",
+      "bones": [{"name": "root"}],
+      "slots": [{"name": "body", "bone": "root", "attachment": "square"}],
+      "skins": [{"name": "default", "attachments": {"body": {"square": {"type": "region", "image": "square"}}}}],
+      "images": [{"name": "square"}],
+      "animations": [{"name": "slide", "duration": 1, "bones": {
+        "root": {"translate": [{"time": 0, "x": -32, "y": 0}, {"time": 1, "x": 32, "y": 0}]}}}]
+    }"#,
+    );
+    let posed = |time: f32| {
+        let mut instance = Instance::new(&doc);
+        assert!(instance.set_animation(&doc, Some("slide"), false));
+        instance.set_time(time);
+        instance.update(&doc);
+        instance
+    };
+    let (red, green) = ([1.0, 0.25, 0.25, 0.5], [0.25, 1.0, 0.25, 0.5]);
+    let mut list = DrawList::new();
+    list.add_ghost(&doc, &posed(0.0), red);
+    list.add_ghost(&doc, &posed(1.0), green);
+    list.add(&doc, &posed(0.5));
+    assert_eq!(list.batches.len(), 1, "ghosts and character of one image: one draw call");
+    let mut offscreen = Offscreen::new(GHOST_SIZE.0, GHOST_SIZE.1).expect(NEEDS_GPU);
+    offscreen.renderer_mut().set_images(&doc.images);
+    let camera = Camera { center: [0.0, 0.0], pixels_per_unit: 1.0, width: GHOST_SIZE.0, height: GHOST_SIZE.1 };
+    let clear = f64::from(GHOST_CLEAR);
+    let pixels = offscreen.render(&list, &camera, [clear, clear, clear, 1.0]).expect("rendering");
+    let orange = premultiplied(ORANGE, 255);
+    let ghost = |[r, g, b, a]: [f32; 4]| {
+        let c = |o: f32, t: f32| o * t * a + GHOST_CLEAR * (1.0 - a);
+        [c(orange[0], r), c(orange[1], g), c(orange[2], b), 1.0]
+    };
+    // The squares span y 8–56; x 8–40 the red ghost alone, 40–88 the character, 88–120
+    // the green ghost alone (a pixel of margin for filtering at the edges).
+    check_analytic("ghosts", GHOST_SIZE, &pixels, EIGHT_BIT, |x, y| {
+        if !(9..55).contains(&y) {
+            return (!(7..=57).contains(&y)).then_some([GHOST_CLEAR, GHOST_CLEAR, GHOST_CLEAR, 1.0]);
+        }
+        match x {
+            9..39 => Some(ghost(red)),
+            41..87 => Some(orange),
+            89..119 => Some(ghost(green)),
+            0..7 | 121.. => Some([GHOST_CLEAR, GHOST_CLEAR, GHOST_CLEAR, 1.0]),
+            _ => None,
+        }
+    });
+    check_golden("ghosts", "", GHOST_SIZE, &pixels);
+}

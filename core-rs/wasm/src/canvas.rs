@@ -17,6 +17,9 @@ pub struct CanvasRenderer {
     /// triangles, rebuilt in `render` at the frame's zoom.
     overlay_options: OverlayOptions,
     overlay: OverlayList,
+    /// Onion-skin ghosts: other poses, tinted, built by `addGhost` and drawn under the
+    /// character in every `render` until `clearGhosts`.
+    ghosts: DrawList,
 }
 
 #[wasm_bindgen]
@@ -76,7 +79,9 @@ impl CanvasRenderer {
         clear_a: f64,
     ) -> Result<usize, JsError> {
         let (doc, instance) = character.parts();
-        self.list.build(doc, instance);
+        self.list.clear();
+        self.list.append(&self.ghosts);
+        self.list.add(doc, instance);
         let (width, height) = self.target.size();
         let camera = Camera { center: [center_x, center_y], pixels_per_unit, width, height };
         let overlay = (!self.overlay_options.is_empty()).then(|| {
@@ -87,6 +92,28 @@ impl CanvasRenderer {
             .render_with_overlay(&self.list, overlay, &camera, [clear_r, clear_g, clear_b, clear_a])
             .map_err(js_error)?;
         Ok(self.list.batches.len())
+    }
+}
+
+/// Onion skin: ghosts of other poses drawn under the character, in the same pass.
+#[wasm_bindgen]
+impl CanvasRenderer {
+    /// Adds a ghost: `character`'s pose as of its last `update`, its colours multiplied
+    /// by the straight RGBA tint (r, g, b, a in 0–1, applied premultiplied), drawn under
+    /// the character by every `render` until `clearGhosts`, in the order added. Ghosts
+    /// draw with normal blending and no blur whatever their slots' blend modes and blur
+    /// (see `DrawList::add_ghost`); ghosts sharing an image share a draw call. The
+    /// character must be of the project this renderer draws (its images).
+    #[wasm_bindgen(js_name = addGhost)]
+    pub fn add_ghost(&mut self, character: &Character, r: f32, g: f32, b: f32, a: f32) {
+        let (doc, instance) = character.parts();
+        self.ghosts.add_ghost(doc, instance, [r, g, b, a]);
+    }
+
+    /// Removes every ghost.
+    #[wasm_bindgen(js_name = clearGhosts)]
+    pub fn clear_ghosts(&mut self) {
+        self.ghosts.clear();
     }
 }
 
@@ -122,6 +149,12 @@ impl CanvasRenderer {
 
 impl CanvasRenderer {
     pub(crate) fn with_target(target: CanvasTarget) -> Self {
-        Self { target, list: DrawList::new(), overlay_options: OverlayOptions::default(), overlay: OverlayList::new() }
+        Self {
+            target,
+            list: DrawList::new(),
+            overlay_options: OverlayOptions::default(),
+            overlay: OverlayList::new(),
+            ghosts: DrawList::new(),
+        }
     }
 }

@@ -11,6 +11,8 @@ mod bench;
 mod canvas;
 #[cfg(feature = "editor")]
 mod edit;
+#[cfg(feature = "editor")]
+mod export;
 #[cfg(target_arch = "wasm32")]
 mod gpu;
 #[cfg(feature = "editor")]
@@ -83,6 +85,28 @@ impl Project {
     #[wasm_bindgen(js_name = blendSpaceNames)]
     pub fn blend_space_names(&self) -> Vec<String> {
         names(&self.doc.blend_spaces, |b| &b.name)
+    }
+
+    /// The one or two parameters a blend space reads (its x, then its y), or undefined
+    /// for an unknown blend space.
+    #[wasm_bindgen(js_name = blendSpaceParameters)]
+    pub fn blend_space_parameters(&self, name: &str) -> Option<Vec<String>> {
+        let space = self.doc.blend_spaces.iter().find(|b| b.name == name)?;
+        space.parameters.iter().map(|&p| self.doc.parameters.get(p).cloned()).collect()
+    }
+
+    /// The animations of a blend space's points, in its order (see `blendSpacePositions`).
+    #[wasm_bindgen(js_name = blendSpaceAnimations)]
+    pub fn blend_space_animations(&self, name: &str) -> Option<Vec<String>> {
+        let space = self.doc.blend_spaces.iter().find(|b| b.name == name)?;
+        space.points.iter().map(|p| self.doc.animations.get(p.animation).map(|a| a.name.clone())).collect()
+    }
+
+    /// `[x, y]` per point of a blend space in parameter space (y is 0 in a 1D space).
+    #[wasm_bindgen(js_name = blendSpacePositions)]
+    pub fn blend_space_positions(&self, name: &str) -> Option<Vec<f32>> {
+        let space = self.doc.blend_spaces.iter().find(|b| b.name == name)?;
+        Some(space.points.iter().flat_map(|p| p.at).collect())
     }
 
     /// The parameters that blend spaces read (set them with `Character.setParameter`).
@@ -381,6 +405,14 @@ impl Character {
     pub fn bone_world_position(&self, name: &str) -> Option<Vec<f32>> {
         let bone = self.doc.bone_index(name)?;
         self.instance.bone_world_position(bone).map(|p| p.to_vec())
+    }
+
+    /// `[x, y, rotation, scaleX, scaleY, shearX, shearY]`: a bone's local transform in the
+    /// current pose (after the mixer and IK, what is drawn), or undefined for an unknown bone.
+    #[wasm_bindgen(js_name = boneLocal)]
+    pub fn bone_local(&self, name: &str) -> Option<Vec<f32>> {
+        let t = self.instance.local().bones.get(self.doc.bone_index(name)?)?;
+        Some(vec![t.x, t.y, t.rotation, t.scale_x, t.scale_y, t.shear_x, t.shear_y])
     }
 
     /// The bone nearest the world point within `tolerance` units, if any.

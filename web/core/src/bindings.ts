@@ -35,6 +35,7 @@ export const EDITOR_ONLY = [
   "generateMesh",
   "generateMeshFromAlpha",
   "autoWeights",
+  "exportRuntime",
   "IkBench",
   "ClothBench",
   "SkinningBench",

@@ -1,5 +1,5 @@
-// The transform gizmo of the primary selected bone (the Select tool on the setup pose with
-// the bones shown): a 2D canvas over the viewport, redrawn every frame so it follows the
+// The transform gizmo of the primary selected bone (the Select tool on the setup pose, or
+// in animate mode on the posed bone, with the bones shown): a 2D canvas over the viewport, redrawn every frame so it follows the
 // camera and the pose. At the bone's origin four arrows (drag there: move; they stay clear
 // of the origin itself, so what is attached there stays visible), around it a ring (drag:
 // rotate), and on the ring two squares: one on the bone's axis (drag: scale X, Alt: shear
@@ -41,7 +41,7 @@ export interface Gizmo {
 }
 
 export interface GizmoOptions {
-  /** Whether the gizmo shows now (Select tool, setup pose, bones shown, no brush). */
+  /** Whether the gizmo shows now (Select tool, setup pose or animate mode, bones shown, no brush). */
   enabled(): boolean;
 }
 

@@ -39,6 +39,8 @@ declare global {
       session: EditState;
       autosave: { readonly savedVersion: number };
       camera: CameraState;
+      /** The curve editor's keys and handles on the page. */
+      curves?: { points(): { keys: [number, number][]; handles: [number, number][] } };
     };
   }
 }

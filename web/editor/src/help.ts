@@ -39,6 +39,21 @@ export const SHORTCUTS: readonly { group: string; keys: readonly [string, string
     ],
   },
   {
+    group: "Animate mode (timeline)",
+    keys: [
+      ["Animate", "Toolbar: edits become keys at the playhead (auto-key), the viewport shows the timeline's animation"],
+      ["K", "Key the selected bones' rotate, translate, scale and shear at the playhead"],
+      [", .", "Previous / next frame"],
+      ["Space", "Play / pause the timeline"],
+      ["Click, Shift+click", "Dopesheet: select a key (Shift adds); drag on empty space for a box"],
+      ["Drag a key", "Move the selected keys in time, snapped to frames (Escape puts them back)"],
+      ["Delete", "Delete the selected keys (or the selected event)"],
+      [`${MOD}C`, "Copy the selected keys (none: the selected bones' keys at the playhead)"],
+      [`${MOD}V`, "Paste at the playhead onto the selected bones"],
+      [`Shift+${MOD}V`, "Paste mirrored: onto the left ↔ right bones, rotation and shear negated, x negated"],
+    ],
+  },
+  {
     group: "Constraints",
     keys: [["Add IK", "Select the chain's bones, then Shift-click the target last: 1 bone aims, 2 two-bone, 3+ CCD"]],
   },

@@ -1,8 +1,13 @@
 // The inspector: the selected bone's name and setup-pose properties as fields. Dragging
-// a label scrubs (one undo step per drag); typing commits on Enter or when leaving. Below,
+// a label scrubs (one undo step per drag); typing commits on Enter or when leaving. In
+// animate mode the fields show the bone's posed local values at the playhead (read from
+// the runtime's pose) and edits become keys (animate/bone-edit.ts); length and inherit
+// are the setup pose's and wait for setup or preview mode. Below,
 // for a slot selected in the hierarchy, its properties (slot-panel.ts) and its mesh and
 // weights (mesh-panel.ts).
 import type { EditorBone } from "@gelenk/core";
+import { boneValues, setBoneValue } from "./animate/bone-edit.js";
+import { animateState } from "./animate/state.js";
 import { el, renameField } from "./dom.js";
 import { createMeshPanel, type MeshPanelOptions } from "./mesh-panel.js";
 import { numberField } from "./number-field.js";
@@ -66,6 +71,11 @@ export function createInspector(
     () => update(),
   );
 
+  // Setup values outside animate mode; keys (or the pending pose) in it. Length is never keyed.
+  const set = (bone: EditorBone, key: NumericProperty, value: number) => {
+    if (key === "length") session.run((e) => e.setBone(bone.id, key, value));
+    else setBoneValue(session, bone, key, value);
+  };
   const fields = PROPERTIES.map((p) => {
     const field = numberField({
       id: `inspector-${p.key}`,
@@ -78,14 +88,14 @@ export function createInspector(
       },
       apply: (value) => {
         const bone = selected();
-        if (bone) session.run((e) => e.setBone(bone.id, p.key, value));
+        if (bone) set(bone, p.key, value);
       },
       end: (cancelled) => (cancelled ? session.cancel() : session.commit()),
       commit: (value) => {
         const bone = selected();
         if (!bone) return;
         session.begin(`${LABELS[p.key]} ${bone.name}`);
-        session.run((e) => e.setBone(bone.id, p.key, value));
+        set(bone, p.key, value);
         session.commit();
       },
     });
@@ -123,10 +133,16 @@ export function createInspector(
     empty.hidden = !!bone;
     heading.textContent = bone ? `Bone · ${bone.name}` : "Nothing selected";
     if (document.activeElement !== nameInput) nameInput.value = bone?.name ?? "";
-    for (const { key, field } of fields) field.show(bone?.[key]);
+    const animating = animateState.active;
+    const values = bone ? boneValues(session, bone) : undefined;
+    for (const { key, field } of fields) {
+      field.show(!bone || !values ? undefined : key === "length" ? (animating ? undefined : bone.length) : values[key]);
+    }
     if (bone) inherit.value = bone.inherit;
+    inherit.disabled = animating;
   };
   session.onChange(update);
+  animateState.onChange(update);
   onSelectionChange(update);
   update();
 }

@@ -4,6 +4,8 @@
 // session.ts); selection, tools, panels and autosave are TypeScript session state.
 import { type CanvasRenderer, type Editor, loadEditorCore } from "@gelenk/core";
 import { Player } from "@gelenk/player";
+import { createTimeline } from "./animate/panel.js";
+import { animateState } from "./animate/state.js";
 import { createAssets, type StatusBar } from "./assets.js";
 import { Autosave } from "./autosave.js";
 import { attachBoneTool } from "./bone-tool.js";
@@ -11,6 +13,7 @@ import { attachBoxSelect } from "./box-select.js";
 import { Camera } from "./camera.js";
 import { createClothPanel } from "./cloth-panel.js";
 import { createConstraintsPanel } from "./constraints-panel.js";
+import { createCurveEditor } from "./curves/curve-editor.js";
 import { attachDeleteBone } from "./delete-bone.js";
 import { el } from "./dom.js";
 import { attachGizmo } from "./gizmo.js";
@@ -21,6 +24,7 @@ import { attachUndoKeys, createHistoryPanel, undoButtons } from "./history.js";
 import { createInspector } from "./inspector.js";
 import { mirrorBones } from "./mirror.js";
 import { attachNavigation } from "./navigate.js";
+import { keyTimesOf, OnionSkin, onionControls } from "./onion-skin.js";
 import { createViewToolbar, OverlayView } from "./overlays.js";
 import { attachPinBrush } from "./pin-brush.js";
 import { createPreviewPanel, modeLabel } from "./preview-panel.js";
@@ -93,7 +97,11 @@ async function start(): Promise<void> {
   let mode = "";
   const showStatus = () => {
     status.classList.remove("error");
-    status.textContent = session.setupMode ? `${summary()} · setup pose` : `${summary()} · preview: ${mode}`;
+    status.textContent = session.setupMode
+      ? `${summary()} · setup pose`
+      : animateState.active
+        ? `${summary()} · animate: ${animateState.animation ?? "no animation"}${animateState.pending.size > 0 ? " · Auto-key is off: press K to key" : ""}`
+        : `${summary()} · preview: ${mode}`;
   };
   let messageTimer: ReturnType<typeof setTimeout> | undefined;
   const message = (text: string, error: boolean) => {
@@ -105,12 +113,55 @@ async function start(): Promise<void> {
   const statusBar: StatusBar = { info: (t) => message(t, false), error: (t) => message(t, true) };
   session.onError(statusBar.error);
   preview = createPreviewPanel(previewPanel, player.character, player.project, {
+    selectedBones: () => view.selection.flatMap((i) => session.bones()[i]?.name ?? []),
+    error: (text) => statusBar.error(text),
     onChange: (mixer) => {
       mode = modeLabel(mixer.mode);
       showStatus();
     },
   });
   createViewToolbar(viewToggles, view);
+  // Animate mode and the timeline panel under the viewport (animate/): edits become keys.
+  let previewPlaying = true;
+  const animate = createTimeline(document.getElementById("timeline-panel") as HTMLElement, {
+    session,
+    player,
+    playToggle,
+    status: statusBar,
+    selection: () => view.selection,
+    leaveSetup: () => {
+      if (session.setupMode) setup.click();
+    },
+    pausePreview: () => {
+      previewPlaying = playing;
+      setPlaying(false);
+    },
+    resumePreview: () => setPlaying(previewPlaying),
+    onModeChange: () => showStatus(),
+  });
+  // The curve editor under the timeline (curves/): the selected keys' curves with handles.
+  window.gelenk.curves = createCurveEditor(document.getElementById("curves-panel") as HTMLElement, session);
+  // Onion skin: ghosts of layer 0's animation around the current time; drawn by the
+  // renderer under the character.
+  const onion = new OnionSkin({
+    project: () => player.project,
+    newCharacter: () => new core.wasm.Character(player.project),
+    skin: () => session.skin,
+    active: () => !session.setupMode,
+    // In animate mode the timeline's animation, playhead and frame rate; else the preview's layer 0.
+    source: {
+      animation: () => (animateState.active ? animateState.animation : preview?.layer0Source),
+      time: () => (animateState.active ? animateState.time : player.time),
+      fps: () => (animateState.active ? animateState.fps : 30),
+    },
+    keyTimes: (name) => {
+      const json = session.editor.animation(name);
+      return json === undefined ? undefined : keyTimesOf(json);
+    },
+  });
+  player.beforeDraw(onion.beforeDraw);
+  session.onChange(() => onion.invalidate());
+  session.onViewStateChange(() => onion.invalidate());
   // Navigation and the bone tool listen on the stage before the canvas's own tools.
   const nav = attachNavigation(stage, viewport, camera, () => toggle());
   const boneTool = attachBoneTool(stage, viewport, player, session, view, nav);
@@ -164,14 +215,14 @@ async function start(): Promise<void> {
     !brush.active &&
     !pinBrush.active &&
     !vertexTool.active &&
-    session.setupMode &&
+    (session.setupMode || animate.active) &&
     view.isShown("bones");
   const gizmo = attachGizmo(viewport, player, session, view, { enabled: transforming });
   // Dragging a selected bone (or a gizmo handle) on the setup pose moves (Ctrl: rotates) it;
   // before the reach and select tools see the press.
   attachTransformTool(stage, viewport, player, session, view, {
     gizmo,
-    enabled: () => !boneTool.active && session.setupMode && view.isShown("bones"),
+    enabled: () => !boneTool.active && (session.setupMode || animate.active) && view.isShown("bones"),
     spaceHeld: () => nav.spaceHeld,
   });
   createHierarchy(hierarchyPanel, session, view);
@@ -190,6 +241,7 @@ async function start(): Promise<void> {
   const help = createHelp();
   createViewCorner(viewportBar, camera, help.toggle);
   attachGrid(viewportBar, viewport.parentElement ?? stage, player, camera);
+  viewportBar.querySelector(".view-corner")?.prepend(onionControls(onion));
 
   let playing = true;
   const setPlaying = (on: boolean) => {
@@ -199,7 +251,8 @@ async function start(): Promise<void> {
     playToggle.textContent = playing ? "Pause" : "Play";
   };
   const toggle = () => {
-    if (!session.setupMode) setPlaying(!playing);
+    if (animate.active) animate.togglePlay();
+    else if (!session.setupMode) setPlaying(!playing);
   };
   playToggle.addEventListener("click", toggle);
 
@@ -214,6 +267,7 @@ async function start(): Promise<void> {
   let playingBefore = true;
   setup.addEventListener("click", () => {
     const on = !session.setupMode;
+    if (on) animate.leave();
     if (on) playingBefore = playing;
     setPlaying(on ? false : playingBefore);
     playToggle.disabled = on;
@@ -221,7 +275,7 @@ async function start(): Promise<void> {
     setup.setAttribute("aria-pressed", String(on));
     showStatus();
   });
-  editTools.append(...undoButtons(session), setup);
+  editTools.append(...undoButtons(session), setup, animate.button);
   const files = createProjectFiles(fileMenu, {
     session,
     status: statusBar,

@@ -1,24 +1,35 @@
-// What the preview panel does to the character's mixer, without any DOM: each mode sets
-// the layers it uses and resets the ones it does not, so switching modes never leaves a
-// mask, weight or additive flag behind.
+// What the mixer panel does to the character's mixer, without any DOM: a list of layers
+// (each an animation or blend space with a weight, a bone mask and an additive flag), the
+// blend-space parameters, and crossfades on layer 0. The demo's set-ups are presets.
+// Every layer the panel does not use is reset, so nothing is left behind.
 import type { Character, Project } from "@gelenk/core";
 
-export type PreviewMode = "walk" | "layered" | "blend" | "crossfade";
-
-/** The parts of a character the preview drives. */
+/** The parts of a character the mixer drives. */
 export type MixerTarget = Pick<
   Character,
   "setLayer" | "clearLayer" | "setLayerWeight" | "setLayerAdditive" | "setLayerMask" | "setParameter"
 >;
 
-/** The animations, blend space, parameter and bone the modes use. */
+/** What the mixer reads of the project (re-read after every edit). */
+export type MixerProject = Pick<
+  Project,
+  | "animationNames"
+  | "blendSpaceNames"
+  | "boneNames"
+  | "parameterNames"
+  | "blendSpaceParameters"
+  | "blendSpaceAnimations"
+  | "blendSpacePositions"
+>;
+
+/** The animations, blend space, parameter and bone the presets use. */
 export interface PreviewNames {
   walk: string;
   run: string;
   wave: string;
   blendSpace: string;
   parameter: string;
-  /** The bone (with its descendants) that the layered mode's layer 1 is masked to. */
+  /** The bone (with its descendants) that the layered preset's layer 1 is masked to. */
   maskBone: string;
 }
 
@@ -32,171 +43,257 @@ export const DEMO_NAMES: PreviewNames = {
   maskBone: "upper_arm_right",
 };
 
-/** What one layer plays, for the panel's read-out. */
-export interface LayerInfo {
-  source: string;
+/** One layer of the panel. */
+export interface MixerLayer {
+  /** An animation or blend space; undefined: the layer plays nothing. */
+  source: string | undefined;
   weight: number;
   additive: boolean;
-  mask?: string;
+  /** Bones the layer is restricted to (empty: the whole skeleton). */
+  mask: string[];
+  /** Whether the mask takes the bones' descendants too. */
+  recursive: boolean;
 }
 
-const BASE = 0;
-const OVERLAY = 1;
+export type Preset = "walk" | "layered" | "blend";
+
+export const PRESETS: readonly { preset: Preset; label: string }[] = [
+  { preset: "walk", label: "Walk" },
+  { preset: "layered", label: "Walk + wave (layered)" },
+  { preset: "blend", label: "Walk ↔ run (blend)" },
+];
+
+/** A blend space as the panel draws it: its parameters and its points. */
+export interface BlendSpaceInfo {
+  parameters: string[];
+  points: { animation: string; at: [number, number] }[];
+}
+
 export const MAX_MIX_SECONDS = 5;
-
-/** The modes the project has everything for. */
-export function availableModes(project: Project, names: PreviewNames): Set<PreviewMode> {
-  const animations = new Set(project.animationNames());
-  const has = (...wanted: string[]) => wanted.every((name) => animations.has(name));
-  const modes = new Set<PreviewMode>();
-  if (has(names.walk)) modes.add("walk");
-  if (has(names.walk, names.wave) && project.boneNames().includes(names.maskBone)) modes.add("layered");
-  if (project.blendSpaceNames().includes(names.blendSpace) && project.parameterNames().includes(names.parameter)) {
-    modes.add("blend");
-  }
-  if (animations.size > 0) modes.add("crossfade");
-  return modes;
-}
+/** Layers the panel offers (the core has 64). */
+export const MAX_PANEL_LAYERS = 8;
 
 export function clamp(value: number, min: number, max: number): number {
   return Math.min(max, Math.max(min, value));
 }
 
-/** Drives layers 0 and 1 of a character for the preview modes. */
+/** The presets the project has everything for. */
+export function availablePresets(project: MixerProject, names: PreviewNames): Set<Preset> {
+  const animations = new Set(project.animationNames());
+  const has = (...wanted: string[]) => wanted.every((name) => animations.has(name));
+  const presets = new Set<Preset>();
+  if (has(names.walk)) presets.add("walk");
+  if (has(names.walk, names.wave) && project.boneNames().includes(names.maskBone)) presets.add("layered");
+  if (project.blendSpaceNames().includes(names.blendSpace) && project.parameterNames().includes(names.parameter)) {
+    presets.add("blend");
+  }
+  return presets;
+}
+
+export function blendSpaceInfo(project: MixerProject, name: string): BlendSpaceInfo | undefined {
+  const parameters = project.blendSpaceParameters(name);
+  const animations = project.blendSpaceAnimations(name);
+  const positions = project.blendSpacePositions(name);
+  if (!parameters || !animations || !positions) return undefined;
+  const points = animations.map((animation, i) => ({
+    animation,
+    at: [positions[2 * i] ?? 0, positions[2 * i + 1] ?? 0] as [number, number],
+  }));
+  return { parameters, points };
+}
+
+/** The range a parameter's control spans: its points' extent on that axis (0–1 when flat). */
+export function axisRange(space: BlendSpaceInfo, axis: 0 | 1): [number, number] {
+  const values = space.points.map((p) => p.at[axis]);
+  const min = Math.min(...values);
+  const max = Math.max(...values);
+  return Number.isFinite(min) && Number.isFinite(max) && max > min ? [min, max] : [0, 1];
+}
+
+function defaultLayer(source?: string): MixerLayer {
+  return { source, weight: 1, additive: false, mask: [], recursive: true };
+}
+
+/** Drives the character's layers from the panel's list. */
 export class PreviewMixer {
-  private current: PreviewMode = "walk";
-  /** What layer 0 plays now (undefined: not set by the preview yet). */
-  private base: string | undefined;
-  private overlayWeight = 1;
-  private overlayAdditive = false;
-  private speed = 0;
+  private list: MixerLayer[] = [defaultLayer()];
+  /** What each character layer was last set to play (undefined: must be set again). */
+  private playing: (string | undefined)[] = [];
+  /** Character layers the mixer set, to reset when the list shrinks. */
+  private used = 0;
+  private readonly parameters = new Map<string, number>();
   private mixSeconds = 0.3;
-  private crossfadeTarget: string;
+  private presetShown: Preset | undefined;
+  private readonly reapplied: (() => void)[] = [];
 
   constructor(
     private readonly target: MixerTarget,
-    readonly names: PreviewNames,
+    private readonly project: MixerProject,
+    readonly names: PreviewNames = DEMO_NAMES,
   ) {
-    this.crossfadeTarget = names.walk;
-    resetLayer(target, BASE);
-    this.setMode("walk");
+    const presets = availablePresets(project, names);
+    if (presets.has("walk")) this.preset("walk");
+    else {
+      this.list = [defaultLayer(project.animationNames()[0] ?? project.blendSpaceNames()[0])];
+      this.apply();
+    }
   }
 
-  get mode(): PreviewMode {
-    return this.current;
+  /** The preset the layers still match, or "custom" once they were changed. */
+  get mode(): Preset | "custom" {
+    return this.presetShown ?? "custom";
   }
 
-  get weight(): number {
-    return this.overlayWeight;
+  get layers(): readonly Readonly<MixerLayer>[] {
+    return this.list;
   }
 
-  get additive(): boolean {
-    return this.overlayAdditive;
-  }
-
-  get parameterValue(): number {
-    return this.speed;
+  /** What layer 0 plays (an animation or blend space), for the onion skin. */
+  get layer0Source(): string | undefined {
+    return this.list[0]?.source;
   }
 
   get mix(): number {
     return this.mixSeconds;
   }
 
-  /** The animation that crossfade mode plays (or fades to) on layer 0. */
-  get crossfadeAnimation(): string {
-    return this.crossfadeTarget;
-  }
-
-  /** Switches mode at once (no crossfade), so a paused preview shows the new mode. */
-  setMode(mode: PreviewMode): void {
-    this.current = mode;
-    switch (mode) {
-      case "walk":
-        this.playBase(this.names.walk, 0);
-        resetLayer(this.target, OVERLAY);
-        break;
-      case "layered":
-        this.playBase(this.names.walk, 0);
-        this.playOverlay();
-        break;
-      case "blend":
-        this.playBase(this.names.blendSpace, 0);
-        this.target.setParameter(this.names.parameter, this.speed);
-        resetLayer(this.target, OVERLAY);
-        break;
-      case "crossfade":
-        this.playBase(this.crossfadeTarget, 0);
-        resetLayer(this.target, OVERLAY);
-        break;
-    }
-  }
-
-  /**
-   * Plays the mode again from scratch, onto a character whose mixer was reset (after an
-   * edit). A layer that no longer fits the document (a renamed mask bone) is left out.
-   */
-  reapply(): void {
-    this.base = undefined;
-    try {
-      this.setMode(this.current);
-    } catch {
-      resetLayer(this.target, OVERLAY);
-    }
-  }
-
-  /** Layer 1's weight in the layered mode (0–1). */
-  setWeight(weight: number): void {
-    this.overlayWeight = clamp(weight, 0, 1);
-    if (this.current === "layered") this.target.setLayerWeight(OVERLAY, this.overlayWeight);
-  }
-
-  /** Whether layer 1 adds to layer 0 in the layered mode instead of replacing it. */
-  setAdditive(additive: boolean): void {
-    this.overlayAdditive = additive;
-    if (this.current === "layered") this.target.setLayerAdditive(OVERLAY, additive);
-  }
-
-  /** The blend-space parameter (0: walk, 1: run in the demo). */
-  setParameterValue(value: number): void {
-    this.speed = clamp(value, 0, 1);
-    if (this.current === "blend") this.target.setParameter(this.names.parameter, this.speed);
-  }
-
-  /** The crossfade mode's mix duration in seconds. */
+  /** The crossfade's mix duration in seconds. */
   setMix(seconds: number): void {
     if (Number.isFinite(seconds)) this.mixSeconds = clamp(seconds, 0, MAX_MIX_SECONDS);
   }
 
-  /** Fades layer 0 to `animation` over the mix duration (crossfade mode only). */
+  /** A blend-space parameter's value (0 until set). */
+  parameter(name: string): number {
+    return this.parameters.get(name) ?? 0;
+  }
+
+  setParameter(name: string, value: number): void {
+    if (!Number.isFinite(value)) return;
+    this.parameters.set(name, value);
+    this.target.setParameter(name, value);
+  }
+
+  /** Replaces the layers with one of the demo's set-ups, at once (a paused preview shows it). */
+  preset(preset: Preset): void {
+    const n = this.names;
+    switch (preset) {
+      case "walk":
+        this.list = [defaultLayer(n.walk)];
+        break;
+      case "layered":
+        this.list = [defaultLayer(n.walk), { ...defaultLayer(n.wave), mask: [n.maskBone] }];
+        break;
+      case "blend":
+        this.list = [defaultLayer(n.blendSpace)];
+        if (!this.parameters.has(n.parameter)) this.parameters.set(n.parameter, 0);
+        break;
+    }
+    this.apply();
+    this.presetShown = preset;
+  }
+
+  /** Adds an empty layer on top; returns its index (undefined at the panel's limit). */
+  addLayer(): number | undefined {
+    if (this.list.length >= MAX_PANEL_LAYERS) return undefined;
+    this.list.push(defaultLayer());
+    this.edited();
+    return this.list.length - 1;
+  }
+
+  /** Removes a layer above 0; the ones above it move down. */
+  removeLayer(index: number): void {
+    if (index <= 0 || index >= this.list.length) return;
+    this.list.splice(index, 1);
+    // The layers above moved: play them again on their new layer numbers.
+    this.playing.length = index;
+    this.edited();
+  }
+
+  /** Plays `source` on a layer (crossfading over `mix` seconds); undefined stops it. */
+  setSource(index: number, source: string | undefined, mix = 0): void {
+    const layer = this.list[index];
+    if (!layer) return;
+    layer.source = source;
+    this.edited(index, mix);
+  }
+
+  /** Layer 0 fades to `animation` over the mix duration. */
   crossfade(animation: string): void {
-    this.crossfadeTarget = animation;
-    if (this.current === "crossfade") this.playBase(animation, this.mixSeconds);
+    this.setSource(0, animation, this.mixSeconds);
   }
 
-  /** What layers 0 and 1 play now. */
-  layers(): LayerInfo[] {
-    const base: LayerInfo = { source: this.base ?? "—", weight: 1, additive: false };
-    if (this.current !== "layered") return [base];
-    const overlay: LayerInfo = {
-      source: this.names.wave,
-      weight: this.overlayWeight,
-      additive: this.overlayAdditive,
-      mask: this.names.maskBone,
-    };
-    return [base, overlay];
+  setWeight(index: number, weight: number): void {
+    const layer = this.list[index];
+    if (!layer || !Number.isFinite(weight)) return;
+    layer.weight = clamp(weight, 0, 1);
+    this.target.setLayerWeight(index, layer.weight);
+    this.presetShown = undefined;
   }
 
-  private playBase(source: string, mix: number): void {
-    if (this.base === source) return;
-    this.target.setLayer(BASE, source, true, mix, 1);
-    this.base = source;
+  setAdditive(index: number, additive: boolean): void {
+    const layer = this.list[index];
+    if (!layer) return;
+    layer.additive = additive;
+    this.target.setLayerAdditive(index, additive);
+    this.presetShown = undefined;
   }
 
-  private playOverlay(): void {
-    this.target.setLayer(OVERLAY, this.names.wave, true, 0, 1);
-    this.target.setLayerMask(OVERLAY, [this.names.maskBone], true);
-    this.target.setLayerWeight(OVERLAY, this.overlayWeight);
-    this.target.setLayerAdditive(OVERLAY, this.overlayAdditive);
+  /** Restricts a layer to `bones` (and, when recursive, their descendants); [] clears it. */
+  setMask(index: number, bones: string[], recursive = this.list[index]?.recursive ?? true): void {
+    const layer = this.list[index];
+    if (!layer) return;
+    this.target.setLayerMask(index, bones, recursive);
+    layer.mask = [...bones];
+    layer.recursive = recursive;
+    this.presetShown = undefined;
+  }
+
+  /**
+   * Plays the layers again from scratch, onto a character whose mixer was reset (after an
+   * edit). What no longer fits the document (a renamed animation or mask bone) is dropped.
+   */
+  reapply(): void {
+    const animations = new Set([...this.project.animationNames(), ...this.project.blendSpaceNames()]);
+    const bones = new Set(this.project.boneNames());
+    for (const layer of this.list) {
+      if (layer.source !== undefined && !animations.has(layer.source)) layer.source = undefined;
+      layer.mask = layer.mask.filter((b) => bones.has(b));
+    }
+    this.playing = [];
+    const preset = this.presetShown;
+    this.apply();
+    this.presetShown = preset;
+    for (const listener of this.reapplied) listener();
+  }
+
+  /** Calls `listener` after every `reapply` (the document's names may have changed). */
+  onReapply(listener: () => void): void {
+    this.reapplied.push(listener);
+  }
+
+  private edited(index?: number, mix = 0): void {
+    this.apply(index, mix);
+    this.presetShown = undefined;
+  }
+
+  /** Puts the list on the character; `index` crossfades over `mix` (the others cut). */
+  private apply(index?: number, mix = 0): void {
+    for (const [name, value] of this.parameters) {
+      if (this.project.parameterNames().includes(name)) this.target.setParameter(name, value);
+    }
+    this.list.forEach((layer, i) => {
+      if (layer.source === undefined) this.target.clearLayer(i);
+      else if (this.playing[i] !== layer.source) {
+        this.target.setLayer(i, layer.source, true, i === index ? mix : 0, 1);
+      }
+      this.playing[i] = layer.source;
+      this.target.setLayerMask(i, layer.mask, layer.recursive);
+      this.target.setLayerWeight(i, layer.weight);
+      this.target.setLayerAdditive(i, layer.additive);
+    });
+    for (let i = this.list.length; i < this.used; i++) resetLayer(this.target, i);
+    this.playing.length = this.list.length;
+    this.used = this.list.length;
   }
 }
 

@@ -5,6 +5,7 @@ import type { Editor } from "@gelenk/core";
 import type { StatusBar } from "./assets.js";
 import { ask } from "./dialog.js";
 import { el } from "./dom.js";
+import { createExport } from "./export/index.js";
 import { OPEN_KEYS, SAVE_KEYS } from "./help.js";
 import type { EditSession } from "./session.js";
 
@@ -158,7 +159,8 @@ export function createProjectFiles(host: HTMLElement, options: ProjectFileOption
     status.info("New project");
   };
 
-  // A File menu keeps the toolbar narrow: New, Open and Save with their keys.
+  const exporter = createExport({ editor: () => session.editor, name: options.name, status });
+  // A File menu keeps the toolbar narrow: New, Open, Save and Export with their keys.
   const list = el("div", { id: "file-menu-list", class: "menu", popover: "", role: "menu" });
   const item = (id: string, label: string, keys: string, title: string, action: () => Promise<void>) => {
     const b = el(
@@ -177,6 +179,9 @@ export function createProjectFiles(host: HTMLElement, options: ProjectFileOption
     item("new", "New", "", "Start an empty project", newProject),
     item("open", "Open…", OPEN_KEYS, `Open a .gelenk project (${OPEN_KEYS}, or drop it on the viewport)`, openPicker),
     item("save", "Save", SAVE_KEYS, `Save the project (${SAVE_KEYS})`, save),
+    item("export", "Export…", "", "Export the runtime file for the player, PNG frames, a sprite sheet or a video", () =>
+      exporter.open(),
+    ),
   );
   const menuButton = el(
     "button",

@@ -26,6 +26,10 @@ export class EditSession {
   private bonesCache: EditorBone[] | undefined;
   /** Show the setup pose (rigging) instead of the preview's animation. */
   private setup = false;
+  /** Animate mode: poses the character at the timeline's playhead instead of the preview. */
+  private poser: ((character: Character) => void) | undefined;
+  /** Changes the viewport's throwaway copy of the document (the pending pose of animate mode). */
+  private viewEdit: ((copy: Editor) => boolean) | undefined;
   private shownSkin: string | undefined;
   /** The selected slot's id (a slot row picked in the hierarchy), for the mesh tools. */
   private slot: number | undefined;
@@ -55,6 +59,39 @@ export class EditSession {
   setSetupMode(on: boolean): void {
     this.setup = on;
     this.refreshStage(false);
+  }
+
+  /** What the viewport shows: the preview's mixer, the setup pose, or the timeline (animate). */
+  get mode(): "preview" | "setup" | "animate" {
+    return this.setup ? "setup" : this.poser ? "animate" : "preview";
+  }
+
+  /**
+   * Animate mode: after every change `pose` puts the character (reset to the setup pose)
+   * at the timeline's playhead; undefined goes back to the preview.
+   */
+  setAnimateMode(pose: ((character: Character) => void) | undefined): void {
+    this.poser = pose;
+    this.refreshStage(false);
+  }
+
+  /**
+   * Draws the viewport from a copy of the document that `edit` changed (true: it changed
+   * something); the document and its history never see it. Undefined: the document again.
+   */
+  setViewEdit(edit: ((copy: Editor) => boolean) | undefined): void {
+    this.viewEdit = edit;
+    this.refreshStage(false);
+  }
+
+  /** Puts the viewport on the document again (after the animate mode moved the playhead or its pending pose). */
+  refreshView(): void {
+    this.refreshStage(false);
+  }
+
+  /** The viewport's character (its pose is what the viewport shows). */
+  get character(): Character {
+    return this.stage.character;
   }
 
   /** The bones of the current document (cached until the next change). */
@@ -149,6 +186,11 @@ export class EditSession {
 
   slotLocked(slot: EditorSlot): boolean {
     return this.lockedIds.slots.has(slot.id) || this.inherited(this.lockedIds.bones, slot.bone);
+  }
+
+  /** The document's animations (as the viewport's project has them after each change). */
+  animationNames(): string[] {
+    return this.stage.project.animationNames();
   }
 
   /** The document's skins and the one the viewport shows (undefined: the default skin). */
@@ -269,7 +311,10 @@ export class EditSession {
     const time = character.time;
     source.updateCharacter(character);
     shown?.free();
-    if (!this.setup) {
+    if (this.setup) {
+      // The setup pose: the character stays as updateCharacter left it.
+    } else if (this.poser) this.poser(character);
+    else {
       this.stage.replay();
       character.setTime(time);
     }
@@ -284,18 +329,25 @@ export class EditSession {
    * draws this copy; the document and its history never see it.
    */
   private viewDocument(): Editor | undefined {
-    if (this.hiddenIds.bones.size + this.hiddenIds.slots.size === 0) return undefined;
+    const hidden = this.hiddenIds.bones.size + this.hiddenIds.slots.size > 0;
     const hide = new Set(
-      this.current
-        .slots()
-        .filter((s) => s.attachment !== undefined && this.slotHidden(s))
-        .map((s) => s.name),
+      hidden
+        ? this.current
+            .slots()
+            .filter((s) => s.attachment !== undefined && this.slotHidden(s))
+            .map((s) => s.name)
+        : [],
     );
-    if (hide.size === 0) return undefined;
+    const edit = this.setup ? undefined : this.viewEdit;
+    if (hide.size === 0 && !edit) return undefined;
     // The same wasm class as the document's editor (the session has no other handle on it).
     const editor = this.current.constructor as unknown as { load(bytes: Uint8Array): Editor };
     const copy = editor.load(this.current.toGelenk());
     for (const slot of copy.slots()) if (hide.has(slot.name)) copy.setSlotAttachment(slot.id, undefined);
+    if (edit && !edit(copy) && hide.size === 0) {
+      copy.free();
+      return undefined;
+    }
     return copy;
   }
 }

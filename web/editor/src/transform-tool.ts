@@ -5,13 +5,15 @@
 // drag is one undo step; Escape puts the bone back. Dragging an IK target moves it and
 // the chain follows, since the setup pose is solved. A press without a drag is a click and
 // selects as the Select tool does; a press on a bone not selected is the Select tool's.
-// A bone locked in the hierarchy is never grabbed.
+// A bone locked in the hierarchy is never grabbed. In animate mode the same drags start
+// from the posed bone and write keys at the playhead (animate/bone-edit.ts).
 //
 // The gizmo's handles (gizmo.ts) come first: its square moves, its ring rotates, its
 // squares on the ring scale along the bone's x or y axis (Shift: steps of 0.1) or, with
 // Alt, shear that axis (Shift: 15°). Each drag is one undo step; Escape cancels it.
 import { boneWorld } from "@gelenk/core";
 import type { Player } from "@gelenk/player";
+import { boneValues, setBoneValue } from "./animate/bone-edit.js";
 import type { Gizmo, GizmoHandle } from "./gizmo.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
@@ -120,14 +122,15 @@ export function attachTransformTool(
     if (Math.abs(det) < 1e-9) return false;
     d.inverse = [dd / det, -b / det, -c / det, a / det];
     d.turn = bone.inherit === "normal" && det < 0 ? -1 : 1;
-    d.x0 = bone.x;
-    d.y0 = bone.y;
-    d.rotation0 = bone.rotation;
+    const values = boneValues(session, bone);
+    d.x0 = values.x;
+    d.y0 = values.y;
+    d.rotation0 = values.rotation;
     d.origin = [own.x, own.y];
     d.angle = Math.atan2(d.world[1] - own.y, d.world[0] - own.x);
     d.turned = 0;
     if (d.mode !== "move" && d.mode !== "rotate") {
-      d.value0 = bone[d.mode];
+      d.value0 = values[d.mode];
       const [axisX, axisY] = d.mode === "scaleX" || d.mode === "shearX" ? [own.a, own.c] : [own.b, own.d];
       const l = Math.hypot(axisX, axisY) || 1;
       d.axis = [axisX / l, -axisY / l];
@@ -150,7 +153,7 @@ export function attachTransformTool(
     value: number,
   ) => {
     const bone = session.boneById(d.bone);
-    if (bone && bone[property] !== value) session.run((e) => e.setBone(d.bone, property, value));
+    if (bone && boneValues(session, bone)[property] !== value) setBoneValue(session, bone, property, value);
   };
 
   const follow = (d: Drag, event: PointerEvent) => {

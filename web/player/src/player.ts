@@ -110,6 +110,7 @@ export class Player<C extends PlayerCanvas = HTMLCanvasElement> {
   frames = 0;
   private lastDrawCalls = 0;
   private readonly emitter = new Emitter();
+  private readonly beforeDrawHandlers: ((renderer: CanvasRenderer) => void)[] = [];
   private playing: boolean;
   private lastTimestamp: number | undefined;
   private frameRequest = 0;
@@ -260,6 +261,19 @@ export class Player<C extends PlayerCanvas = HTMLCanvasElement> {
   /** Calls `handler` on each `type` event; returns the function that unsubscribes it. */
   on<K extends PlayerEventType>(type: K, handler: (event: PlayerEvents[K]) => void): () => void {
     return this.emitter.on(type, handler);
+  }
+
+  /**
+   * Calls `handler` every frame after the character is posed and before it is drawn,
+   * with the canvas renderer: e.g. to add onion-skin ghosts (`addGhost`), which it
+   * draws under the character until `clearGhosts`. Returns the function that unsubscribes it.
+   */
+  beforeDraw(handler: (renderer: CanvasRenderer) => void): () => void {
+    this.beforeDrawHandlers.push(handler);
+    return () => {
+      const index = this.beforeDrawHandlers.indexOf(handler);
+      if (index >= 0) this.beforeDrawHandlers.splice(index, 1);
+    };
   }
 
   /** "WebGPU" or "WebGL2/GL". */
@@ -562,6 +576,7 @@ export class Player<C extends PlayerCanvas = HTMLCanvasElement> {
         if (this.disposed) return;
       }
       this.character.update();
+      for (const handler of this.beforeDrawHandlers) handler(this.renderer);
       const [r, g, b, a] = this.clear;
       const { centerX, centerY, pixelsPerUnit } = this.view;
       this.lastDrawCalls = this.renderer.render(this.character, centerX, centerY, pixelsPerUnit, r, g, b, a);
