@@ -195,7 +195,8 @@ impl BoneChannels {
             .flat_map(|c| self.keys[c.first..=c.last].windows(2).map(|w| w[1].time - w[0].time))
             .filter(|&gap| gap > 0.0)
             .fold(f32::INFINITY, f32::min);
-        let wanted = if closest.is_finite() { (span / closest).ceil() as usize + 1 } else { 1 };
+        // Saturating: keys far closer than the animation is long ask for more cells than exist.
+        let wanted = if closest.is_finite() { ((span / closest).ceil() as usize).saturating_add(1) } else { 1 };
         self.cells = if span > 0.0 { wanted.clamp(1, budget) } else { 1 };
         self.cells_per_second = if span > 0.0 { self.cells as f32 / span } else { 0.0 };
         self.grid = vec![0; self.cells * n];

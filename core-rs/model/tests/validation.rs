@@ -92,6 +92,19 @@ fn keys_out_of_order_are_sorted_and_curves_are_read() {
 }
 
 #[test]
+fn keys_far_closer_than_the_animation_is_long_load() {
+    // 1e-30 s apart in a 1000 s animation: the sampling grid is capped, not overflowed.
+    let d = load(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"arm"}],
+            "animations":[{"name":"wave","bones":{"arm":{"rotate":[
+                {"time":0,"value":0},{"time":1e-30,"value":5},{"time":1000,"value":10}]}}}]}"#,
+    )
+    .unwrap();
+    let bones = &d.animations[0].bones;
+    assert_eq!(bones.keys(&bones.channels[0]).count(), 3);
+}
+
+#[test]
 fn bezier_control_points_must_keep_time_running_forwards() {
     let p = problems(
         r#"{"format":"gelenk","version":1,"bones":[{"name":"arm"}],
