@@ -22,7 +22,10 @@ usage:
   gelenk pack PROJECT.json -o OUT.gelenk   (images are read from images/NAME.png beside the JSON)
   gelenk export PROJECT.json -o OUT.gelenk [--max-page PX] [--padding PX] [--power-of-two]
                 [--no-trim]   (the runtime file for players: images packed into atlas pages,
-                every attachment drawing from its page, editor-only data left out)";
+                every attachment drawing from its page, editor-only data left out)
+  gelenk import-spine SKELETON.json [--atlas FILE.atlas] -o OUT.gelenk   (a Spine 4.2 JSON
+                skeleton; images from the atlas, else images/NAME.png beside the JSON; what
+                could not be imported exactly is reported on stderr)";
 
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
@@ -56,6 +59,7 @@ pub fn run(argv: &[String]) -> Result<(), CliError> {
         "pack" => pack(&Args::parse(rest, &["-o"], &[])?),
         "export" => export(&Args::parse(rest, &["-o", "--max-page", "--padding"], &["--power-of-two", "--no-trim"])?),
         "simulate" => simulate(&Args::parse(rest, &[], &[])?),
+        "import-spine" => crate::spine::import_spine(&Args::parse(rest, &["--atlas", "-o"], &[])?),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(())

@@ -5,6 +5,7 @@ mod commands;
 mod mesh;
 mod render;
 mod simulate;
+mod spine;
 
 use std::process::ExitCode;
 
