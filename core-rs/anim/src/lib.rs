@@ -8,5 +8,5 @@ mod local_pose;
 mod mixer;
 pub mod sample;
 
-pub use local_pose::{apply_animation, ik_bone, lerp_transform, LocalPose, Mask, SlotPose};
+pub use local_pose::{apply_animation, ik_bone, lerp_transform, transform_bone, LocalPose, Mask, SlotPose};
 pub use mixer::{bone_mask, Mixer, MixerEvent, PlayOptions, Source, MAX_LAYERS};

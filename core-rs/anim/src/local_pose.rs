@@ -27,6 +27,8 @@ pub struct LocalPose {
     pub deform: Vec<[f32; 2]>,
     /// Per IK constraint, its mix and bend direction.
     pub ik: Vec<IkValue>,
+    /// Per transform constraint, its six mixes (rotate, x, y, scale x, scale y, shear y).
+    pub transform: Vec<[f32; 6]>,
 }
 
 impl LocalPose {
@@ -46,6 +48,7 @@ impl LocalPose {
             draw_order: (0..doc.slots.len()).collect(),
             deform: vec![[0.0; 2]; doc.deform_len()],
             ik: doc.ik.iter().map(|c| IkValue { mix: c.mix, bend: c.bend }).collect(),
+            transform: doc.transform.iter().map(|c| c.mix.to_array()).collect(),
         }
     }
 
@@ -56,6 +59,7 @@ impl LocalPose {
         self.draw_order.clone_from(&other.draw_order);
         self.deform.clone_from(&other.deform);
         self.ik.clone_from(&other.ik);
+        self.transform.clone_from(&other.transform);
     }
 
     /// Moves towards `other` by `x` (0: unchanged, 1: `other`) for the bones in `mask`,
@@ -105,7 +109,18 @@ impl LocalPose {
                 }
             }
         }
+        for (c, (a, b)) in self.transform.iter_mut().zip(&other.transform).enumerate() {
+            if mask.has(transform_bone(doc, c)) {
+                *a = Interpolate::interpolate(*a, *b, x);
+            }
+        }
     }
+}
+
+/// The bone whose mask decides whether a layer drives transform constraint `c`: its first
+/// constrained bone.
+pub fn transform_bone(doc: &Document, c: usize) -> usize {
+    doc.transform.get(c).and_then(|k| k.bones.first()).copied().unwrap_or(0)
 }
 
 /// The bone whose mask decides whether a layer drives IK constraint `c`: its chain's root.
@@ -178,6 +193,13 @@ pub fn apply_animation(
     for timeline in &animation.ik {
         if let (true, Some(value)) = (mask.has(ik_bone(doc, timeline.ik)), sample(&timeline.keys, time)) {
             if let Some(state) = pose.ik.get_mut(timeline.ik) {
+                *state = value;
+            }
+        }
+    }
+    for timeline in &animation.transform {
+        if let (true, Some(value)) = (mask.has(transform_bone(doc, timeline.transform)), sample(&timeline.keys, time)) {
+            if let Some(state) = pose.transform.get_mut(timeline.transform) {
                 *state = value;
             }
         }

@@ -5,7 +5,7 @@
 
 use crate::blend::blend_weights;
 use crate::bones;
-use crate::local_pose::{apply_animation, ik_bone, LocalPose, Mask};
+use crate::local_pose::{apply_animation, ik_bone, transform_bone, LocalPose, Mask};
 use gelenk_model::{Animation, BlendSpace, Document, Samples, Transform};
 use std::collections::VecDeque;
 
@@ -149,7 +149,11 @@ impl Mixer {
                     .animations
                     .iter()
                     .map(|a| {
-                        !a.slots.is_empty() || !a.draw_order.is_empty() || !a.deform.is_empty() || !a.ik.is_empty()
+                        !a.slots.is_empty()
+                            || !a.draw_order.is_empty()
+                            || !a.deform.is_empty()
+                            || !a.ik.is_empty()
+                            || !a.transform.is_empty()
                     })
                     .collect(),
                 samples: Default::default(),
@@ -702,6 +706,13 @@ fn add_difference(doc: &Document, pose: &mut LocalPose, result: &LocalPose, weig
     for (c, ((p, r), setup)) in pose.ik.iter_mut().zip(&result.ik).zip(&doc.ik).enumerate() {
         if mask.has(ik_bone(doc, c)) {
             p.mix += weight * (r.mix - setup.mix);
+        }
+    }
+    for (c, ((p, r), setup)) in pose.transform.iter_mut().zip(&result.transform).zip(&doc.transform).enumerate() {
+        if mask.has(transform_bone(doc, c)) {
+            for ((p, r), s) in p.iter_mut().zip(r).zip(setup.mix.to_array()) {
+                *p += weight * (r - s);
+            }
         }
     }
 }

@@ -413,3 +413,33 @@ fn a_keyed_blur_interpolates_and_crossfades_like_a_colour() {
     // Half way through the crossfade from pulse (now at 1.0 → 4) to still (8).
     assert!((pose(&doc, &mut mixer).slots[0].blur - 6.0).abs() < 1e-4, "{}", pose(&doc, &mut mixer).slots[0].blur);
 }
+
+#[test]
+fn keyed_transform_mixes_interpolate_crossfade_and_add_like_ik_mixes() {
+    let file: FileDocument = serde_json::from_str(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"root"},{"name":"a","parent":"root"},{"name":"t"}],
+            "transform":[{"name":"follow","bones":["a"],"target":"t","mixX":0.5}],
+            "animations":[
+              {"name":"grab","duration":1,"transform":{"follow":[{"time":0,"mixRotate":0},{"time":1,"mixRotate":1,"mixX":1}]}},
+              {"name":"let","duration":1,"transform":{"follow":[{"time":0,"mixRotate":0.2,"mixX":0}]}}]}"#,
+    )
+    .unwrap();
+    let doc = Document::from_file(file, &[]).unwrap();
+    assert_eq!(LocalPose::setup(&doc).transform[0], [1.0, 0.5, 1.0, 1.0, 1.0, 1.0], "the setup mixes");
+    let mut mixer = playing(&doc, Source::Animation(0), false);
+    mixer.seek(0, 0.5);
+    // Unkeyed fields hold the constraint's own mix (mixX 0.5 at the first key).
+    assert_eq!(pose(&doc, &mut mixer).transform[0], [0.5, 0.75, 1.0, 1.0, 1.0, 1.0]);
+    mixer.set(&doc, 0, Source::Animation(1), PlayOptions { mix: 1.0, ..PlayOptions::default() });
+    mixer.advance(&doc, 0.5);
+    // Half way through the crossfade from grab (now at 1.0: 1, 1) to let (0.2, 0).
+    let m = pose(&doc, &mut mixer).transform[0];
+    assert!((m[0] - 0.6).abs() < 1e-4 && (m[1] - 0.5).abs() < 1e-4, "{m:?}");
+    // An additive layer adds its difference from the setup mixes, by its weight.
+    let mut mixer = playing(&doc, Source::Animation(1), false);
+    mixer.set(&doc, 1, Source::Animation(1), PlayOptions::default());
+    mixer.set_additive(1, true);
+    mixer.set_weight(1, 0.5);
+    let m = pose(&doc, &mut mixer).transform[0];
+    assert!((m[0] - (0.2 + 0.5 * (0.2 - 1.0))).abs() < 1e-4, "{m:?}");
+}

@@ -333,6 +333,7 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
         draw_order: Vec::new(),
         events: Vec::new(),
         ik: BTreeMap::new(),
+        transform: BTreeMap::new(),
     }
 }
 
@@ -384,6 +385,7 @@ pub fn production_rig() -> (FileDocument, Vec<Vec<u8>>) {
         animations,
         blend_spaces: Vec::new(),
         ik: Vec::new(),
+        transform: Vec::new(),
         cloth: Vec::new(),
     };
     (file, vec![png()])

@@ -3,8 +3,7 @@
 
 use crate::args::Args;
 use crate::commands::{read, write, CliError};
-use gelenk_spine::atlas::{parse_atlas, region_images, AtlasError};
-use std::collections::HashMap;
+use gelenk_spine::BundleError;
 use std::path::Path;
 
 pub fn import_spine(args: &Args) -> Result<(), CliError> {
@@ -17,15 +16,14 @@ pub fn import_spine(args: &Args) -> Result<(), CliError> {
         Some(atlas_path) => {
             let text = String::from_utf8(read(atlas_path)?)
                 .map_err(|_| CliError::Input(format!("{atlas_path}: not UTF-8 text (expected a .atlas)")))?;
-            let atlas = parse_atlas(&text).map_err(|e| CliError::Input(format!("{atlas_path}: {e}")))?;
             let dir = Path::new(atlas_path).parent().unwrap_or(Path::new("")).to_path_buf();
-            let regions = region_images(&atlas, |page| {
-                std::fs::read(dir.join(page))
-                    .map_err(|e| AtlasError::Page { page: page.into(), message: e.to_string() })
-            })
-            .map_err(|e| CliError::Input(format!("{atlas_path}: {e}")))?;
-            let by_name: HashMap<String, Vec<u8>> = regions.into_iter().map(|r| (r.name, r.png)).collect();
-            gelenk_spine::import(&json, &|name| by_name.get(name).cloned())
+            match gelenk_spine::import_with_atlas(&json, &text, |page| {
+                std::fs::read(dir.join(page)).map_err(|e| e.to_string())
+            }) {
+                Ok(import) => Ok(import),
+                Err(BundleError::Import(e)) => Err(e),
+                Err(BundleError::Atlas(e)) => return Err(CliError::Input(format!("{atlas_path}: {e}"))),
+            }
         }
         None => {
             // Spine's "images" export: NAME.png under the skeleton's images path (default `images/`).

@@ -25,7 +25,7 @@ const RIG: &str = r#"{
   "skeleton": { "spine": "4.2.40", "images": "./images/" },
   "bones": [ { "name": "root" }, { "name": "arm", "parent": "root", "x": 2, "rotation": 90, "length": 5 } ],
   "slots": [ { "name": "arm", "bone": "arm", "attachment": "arm" } ],
-  "transform": [ { "name": "follow", "bones": ["arm"], "target": "root" } ],
+  "path": [ { "name": "follow", "bones": ["arm"], "target": "arm" } ],
   "skins": [ { "name": "default", "attachments": { "arm": { "arm": { "width": 4, "height": 2 } } } } ],
   "animations": { "lift": { "bones": { "arm": { "rotate": [ { "value": 0 }, { "time": 1, "value": 30 } ] } } } }
 }"#;
@@ -45,7 +45,7 @@ fn import_spine_writes_a_file_that_poses_and_reports_on_stderr() {
     let run = gelenk(&["import-spine", json.to_str().unwrap(), "-o", out.to_str().unwrap()]);
     let stderr = str_of(&run.stderr);
     assert!(run.status.success(), "{stderr}");
-    assert!(stderr.contains("1 × transform constraint (dropped), first at transform[0]"), "{stderr}");
+    assert!(stderr.contains("1 × path constraint (dropped), first at path[0]"), "{stderr}");
     assert!(run.stdout.is_empty());
     let pose = gelenk(&["pose", out.to_str().unwrap(), "--animation", "lift", "--time", "0.5", "--json"]);
     assert!(pose.status.success(), "{}", str_of(&pose.stderr));

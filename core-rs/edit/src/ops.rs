@@ -7,7 +7,7 @@ use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
 use crate::{animations, cloth, mesh, skins, vertices};
-use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot};
+use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot, FileTransform};
 use gelenk_model::{Document, ImageAsset};
 use gelenk_pose::Affine;
 use std::collections::BTreeSet;
@@ -269,11 +269,16 @@ fn delete_bone(state: &mut State, doc: &Document, bone: BoneId, with_children: b
     let doomed_ik: BTreeSet<String> =
         f.ik.iter().zip(&ik_keep).filter(|(_, k)| !**k).map(|(c, _)| c.name.clone()).collect();
     retain_parallel(&mut f.ik, &mut state.ik_ids, &ik_keep);
+    // A transform constraint that reads or moves a deleted bone goes with it (and its keys).
+    let uses = |t: &FileTransform| names.contains(&t.target) || t.bones.iter().any(|b| names.contains(b));
+    let doomed_transform: BTreeSet<String> = f.transform.iter().filter(|t| uses(t)).map(|t| t.name.clone()).collect();
+    f.transform.retain(|t| !uses(t));
     for animation in &mut f.animations {
         animation.bones.retain(|b, _| !names.contains(b));
         animation.slots.retain(|s, _| !doomed_slots.contains(s));
         animation.deform.retain(|s, _| !doomed_slots.contains(s));
         animation.ik.retain(|k, _| !doomed_ik.contains(k));
+        animation.transform.retain(|k, _| !doomed_transform.contains(k));
         for key in &mut animation.draw_order {
             if let Some(order) = &mut key.order {
                 order.retain(|s| !doomed_slots.contains(s));
@@ -325,6 +330,10 @@ fn rename(state: &mut State, target: Named, name: String) -> Result<(), EditErro
             for ik in &mut f.ik {
                 ik.bones.iter_mut().for_each(swap);
                 swap(&mut ik.target);
+            }
+            for t in &mut f.transform {
+                t.bones.iter_mut().for_each(swap);
+                swap(&mut t.target);
             }
             for animation in &mut f.animations {
                 rekey(&mut animation.bones, &old, &name);

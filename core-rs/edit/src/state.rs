@@ -4,6 +4,7 @@
 use crate::ids::{AttachmentId, BoneId, IdSource, IkId, ImageId, SlotId};
 use gelenk_model::file::{
     FileAnimation, FileBlendSpace, FileBone, FileCloth, FileDocument, FileEvent, FileIk, FileImage, FileSkin, FileSlot,
+    FileTransform,
 };
 use std::sync::Arc;
 
@@ -37,6 +38,7 @@ pub enum Section {
     Slots,
     Skins,
     Images,
+    /// IK and transform constraints.
     Ik,
     Cloth,
     /// The animations with the event definitions and blend spaces that refer to them.
@@ -50,7 +52,8 @@ pub(crate) enum Snapshot {
     Slots(Vec<FileSlot>, Vec<SlotId>),
     Skins(Vec<FileSkin>, Vec<AttachmentRef>),
     Images(Vec<FileImage>, Vec<Arc<[u8]>>, Vec<ImageId>),
-    Ik(Vec<FileIk>, Vec<IkId>),
+    /// IK constraints with their ids, and the transform constraints.
+    Ik(Vec<FileIk>, Vec<IkId>, Vec<FileTransform>),
     Cloth(Vec<FileCloth>),
     Animations(Vec<FileAnimation>, Vec<FileEvent>, Vec<FileBlendSpace>),
 }
@@ -101,7 +104,7 @@ impl State {
             Section::Slots => Snapshot::Slots(f.slots.clone(), self.slot_ids.clone()),
             Section::Skins => Snapshot::Skins(f.skins.clone(), self.attachments.clone()),
             Section::Images => Snapshot::Images(f.images.clone(), self.pngs.clone(), self.image_ids.clone()),
-            Section::Ik => Snapshot::Ik(f.ik.clone(), self.ik_ids.clone()),
+            Section::Ik => Snapshot::Ik(f.ik.clone(), self.ik_ids.clone(), f.transform.clone()),
             Section::Cloth => Snapshot::Cloth(f.cloth.clone()),
             Section::Animations => Snapshot::Animations(f.animations.clone(), f.events.clone(), f.blend_spaces.clone()),
         }
@@ -114,7 +117,7 @@ impl State {
             Snapshot::Slots(s, ids) => (f.slots, self.slot_ids) = (s, ids),
             Snapshot::Skins(s, refs) => (f.skins, self.attachments) = (s, refs),
             Snapshot::Images(i, p, ids) => (f.images, self.pngs, self.image_ids) = (i, p, ids),
-            Snapshot::Ik(k, ids) => (f.ik, self.ik_ids) = (k, ids),
+            Snapshot::Ik(k, ids, t) => (f.ik, self.ik_ids, f.transform) = (k, ids, t),
             Snapshot::Cloth(c) => f.cloth = c,
             Snapshot::Animations(a, e, b) => (f.animations, f.events, f.blend_spaces) = (a, e, b),
         }

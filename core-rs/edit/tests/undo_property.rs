@@ -357,6 +357,7 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
                 draw_order: Vec::new(),
                 events: events.into_iter().collect(),
                 ik: Default::default(),
+                transform: Default::default(),
             };
             Command::SetAnimation { animation: Box::new(animation) }
         }
@@ -372,12 +373,24 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
     s.apply(command).map(|_| ())
 }
 
+/// The arm with a transform constraint on the hand (keyed too), so that renames, deletes and
+/// reparents carry it through undo and redo.
+fn arm_with_transform() -> gelenk_edit::EditSession {
+    let mut file = common::arm_file();
+    let t = serde_json::json!({ "name": "follow", "bones": ["hand"], "target": "target", "mixX": 0.5 });
+    file.transform.push(serde_json::from_value(t).expect("parses"));
+    let keys = serde_json::json!([{ "time": 0, "mixRotate": 0.5 }]);
+    file.animations[0].transform.insert("follow".into(), serde_json::from_value(keys).expect("parses"));
+    let pngs = arm().pngs().to_vec();
+    gelenk_edit::EditSession::from_file(file, pngs).expect("valid")
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
     #[test]
     fn undo_all_restores_the_original_and_redo_all_the_final(ops in prop::collection::vec(op(), 1..40)) {
-        let mut s = arm();
+        let mut s = arm_with_transform();
         let original = s.to_json();
         for op in &ops {
             let before = s.to_json();

@@ -2,7 +2,7 @@
 //! that interleaves them with the bones (a constraint runs after its target and its chain's
 //! parent, before the bones it turns).
 
-use crate::file::{FileIk, IkBend, IkKind};
+use crate::file::{FileIk, FileTransform, IkBend, IkKind};
 use crate::Bone;
 use std::collections::HashMap;
 
@@ -31,6 +31,142 @@ pub enum Step {
     Bone(usize),
     /// Solve an IK constraint (turning its bones' local rotations).
     Ik(usize),
+    /// Apply a transform constraint (to its bones' world transforms, or local ones in
+    /// local mode, after those bones updated).
+    Transform(usize),
+}
+
+/// A transform constraint with its bones resolved; the numbers as in [`FileTransform`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransformConstraint {
+    pub name: String,
+    pub bones: Vec<usize>,
+    pub target: usize,
+    /// Offsets: rotation, x, y, scale x, scale y, shear y.
+    pub offset: TransformValues,
+    /// The setup mixes (animations key them).
+    pub mix: TransformValues,
+    pub local: bool,
+    pub relative: bool,
+}
+
+/// Six numbers in the order of Spine's transform constraint channels.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TransformValues {
+    pub rotate: f32,
+    pub x: f32,
+    pub y: f32,
+    pub scale_x: f32,
+    pub scale_y: f32,
+    pub shear_y: f32,
+}
+
+impl TransformValues {
+    pub fn to_array(self) -> [f32; 6] {
+        [self.rotate, self.x, self.y, self.scale_x, self.scale_y, self.shear_y]
+    }
+}
+
+/// Validates transform constraints; problems go to `problem(path, what)`. `limit` is the
+/// document's largest magnitude for an offset.
+pub(crate) fn transform_constraints(
+    file: &[FileTransform],
+    index: &HashMap<&str, usize>,
+    limit: f32,
+    problem: &mut dyn FnMut(String, String),
+) -> Vec<TransformConstraint> {
+    let mut out = Vec::with_capacity(file.len());
+    for t in file {
+        let path = format!("transform.{}", t.name);
+        let mut ok = true;
+        let mut bones = Vec::with_capacity(t.bones.len());
+        for name in &t.bones {
+            match index.get(name.as_str()) {
+                Some(&b) if bones.contains(&b) => {
+                    problem(format!("{path}.bones"), format!("bone '{name}' is listed twice"));
+                    ok = false;
+                }
+                Some(&b) => bones.push(b),
+                None => {
+                    problem(format!("{path}.bones"), format!("bone '{name}' does not exist"));
+                    ok = false;
+                }
+            }
+        }
+        if t.bones.is_empty() {
+            problem(format!("{path}.bones"), "needs at least one bone".into());
+            ok = false;
+        }
+        let target = index.get(t.target.as_str()).copied();
+        match target {
+            None => {
+                problem(format!("{path}.target"), format!("bone '{}' does not exist", t.target));
+                ok = false;
+            }
+            Some(target) if bones.contains(&target) => {
+                problem(format!("{path}.target"), format!("'{}' is also a constrained bone", t.target));
+                ok = false;
+            }
+            Some(_) => {}
+        }
+        let mixes = [
+            ("mixRotate", t.mix_rotate),
+            ("mixX", t.mix_x),
+            ("mixY", t.mix_y),
+            ("mixScaleX", t.mix_scale_x),
+            ("mixScaleY", t.mix_scale_y),
+            ("mixShearY", t.mix_shear_y),
+        ];
+        for (field, mix) in mixes {
+            if !(0.0..=1.0).contains(&mix) {
+                problem(format!("{path}.{field}"), format!("{mix}; a mix lies in [0, 1]"));
+                ok = false;
+            }
+        }
+        let offsets = [
+            ("rotation", t.rotation),
+            ("x", t.x),
+            ("y", t.y),
+            ("scaleX", t.scale_x),
+            ("scaleY", t.scale_y),
+            ("shearY", t.shear_y),
+        ];
+        for (field, v) in offsets {
+            if !v.is_finite() {
+                problem(format!("{path}.{field}"), format!("{v} is not a finite number"));
+                ok = false;
+            } else if v.abs() > limit {
+                problem(format!("{path}.{field}"), format!("{v} is out of range (numbers are limited to ±{limit:e})"));
+                ok = false;
+            }
+        }
+        if let (true, Some(target)) = (ok, target) {
+            out.push(TransformConstraint {
+                name: t.name.clone(),
+                bones,
+                target,
+                offset: TransformValues {
+                    rotate: t.rotation,
+                    x: t.x,
+                    y: t.y,
+                    scale_x: t.scale_x,
+                    scale_y: t.scale_y,
+                    shear_y: t.shear_y,
+                },
+                mix: TransformValues {
+                    rotate: t.mix_rotate,
+                    x: t.mix_x,
+                    y: t.mix_y,
+                    scale_x: t.mix_scale_x,
+                    scale_y: t.mix_scale_y,
+                    shear_y: t.mix_shear_y,
+                },
+                local: t.local,
+                relative: t.relative,
+            });
+        }
+    }
+    out
 }
 
 /// Bounds that keep a hostile file from stalling a frame.
@@ -117,19 +253,58 @@ pub(crate) fn ik_constraints(
 }
 
 /// The update list: every bone and constraint once, each after what it reads. A bone
-/// follows its parent and the constraints that turn it; a constraint follows its target and
-/// its chain's parent. `Err` names a constraint whose target depends on its own chain.
-pub(crate) fn steps(bones: &[Bone], order: &[usize], ik: &[IkConstraint]) -> Result<Vec<Step>, String> {
+/// follows its parent and the IK constraints that turn it; an IK constraint follows its
+/// target and its chain's parent (read as by the chain's root bone); a transform constraint
+/// follows its target and its bones (so it runs after any IK that turns them) and the
+/// transform constraints listed before it on the same bones. Reading a bone means reading it after every transform constraint on
+/// it (a child of a constrained bone follows the constraint, unless that constraint moves
+/// the child too). `Err` names a constraint that depends on its own result.
+pub(crate) fn steps(
+    bones: &[Bone],
+    order: &[usize],
+    ik: &[IkConstraint],
+    transform: &[TransformConstraint],
+) -> Result<Vec<Step>, String> {
     let n = bones.len();
-    // Node i < n is bone i, node n + c is constraint c; `needs[node]` lists what comes first.
-    let mut needs: Vec<Vec<usize>> = bones.iter().map(|b| b.parent.into_iter().collect()).collect();
+    let first_transform = n + ik.len();
+    let mut constrained_by: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (t, c) in transform.iter().enumerate() {
+        for &b in &c.bones {
+            constrained_by[b].push(t);
+        }
+    }
+    // A bone as read by others: the bone, then every transform constraint on it except
+    // `except`'s.
+    let read = |b: usize, except: Option<usize>| -> Vec<usize> {
+        let skip = |t: usize| except.is_some_and(|e| transform[t].bones.contains(&e));
+        std::iter::once(b)
+            .chain(constrained_by[b].iter().filter(|&&t| !skip(t)).map(|&t| first_transform + t))
+            .collect()
+    };
+    // Node i < n is bone i, then the IK constraints, then the transform constraints;
+    // `needs[node]` lists what comes first.
+    let mut needs: Vec<Vec<usize>> =
+        bones.iter().enumerate().map(|(i, b)| b.parent.map_or_else(Vec::new, |p| read(p, Some(i)))).collect();
     for (c, constraint) in ik.iter().enumerate() {
-        let mut first = vec![constraint.target];
-        first.extend(constraint.bones.first().and_then(|&b| bones[b].parent));
+        let mut first = read(constraint.target, None);
+        // The chain's root reads its parent as the root bone itself would.
+        if let Some(&root) = constraint.bones.first() {
+            if let Some(p) = bones[root].parent {
+                first.extend(read(p, Some(root)));
+            }
+        }
         needs.push(first);
         for &b in &constraint.bones {
             needs[b].push(n + c);
         }
+    }
+    for (t, constraint) in transform.iter().enumerate() {
+        let mut first = read(constraint.target, None);
+        for &b in &constraint.bones {
+            first.push(b);
+            first.extend(constrained_by[b].iter().filter(|&&e| e < t).map(|&e| first_transform + e));
+        }
+        needs.push(first);
     }
     // Depth-first, visiting bones in their parents-first order so that without constraints
     // the list is exactly that order.
@@ -153,17 +328,31 @@ pub(crate) fn steps(bones: &[Bone], order: &[usize], ik: &[IkConstraint]) -> Res
                     match state[dep] {
                         0 => stack.push((dep, 0)),
                         1 => {
-                            // A loop through a constraint: its target hangs below its chain.
-                            let c = stack.iter().map(|&(x, _)| x).chain([dep]).find(|&x| x >= n).map_or(0, |x| x - n);
-                            let name = ik.get(c).map_or("?", |k| k.name.as_str());
-                            return Err(format!("ik.{name}.target: the target moves with the chain it turns"));
+                            // A loop through a constraint: its target hangs below its bones.
+                            let c = stack.iter().map(|&(x, _)| x).chain([dep]).find(|&x| x >= n).unwrap_or(n);
+                            return Err(match c.checked_sub(first_transform) {
+                                Some(t) => format!(
+                                    "transform.{}.target: the target moves with the bones it constrains",
+                                    transform.get(t).map_or("?", |k| k.name.as_str())
+                                ),
+                                None => format!(
+                                    "ik.{}.target: the target moves with the chain it turns",
+                                    ik.get(c - n).map_or("?", |k| k.name.as_str())
+                                ),
+                            });
                         }
                         _ => {}
                     }
                 }
                 None => {
                     state[node] = 2;
-                    out.push(if node < n { Step::Bone(node) } else { Step::Ik(node - n) });
+                    out.push(if node < n {
+                        Step::Bone(node)
+                    } else if node < first_transform {
+                        Step::Ik(node - n)
+                    } else {
+                        Step::Transform(node - first_transform)
+                    });
                     stack.pop();
                 }
             }

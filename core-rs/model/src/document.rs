@@ -159,6 +159,14 @@ pub struct IkTimeline {
     pub keys: Vec<Key<IkValue>>,
 }
 
+/// Keys of one transform constraint's mixes (rotate, x, y, scale x, scale y, shear y).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TransformTimeline {
+    /// Index into [`Document::transform`].
+    pub transform: usize,
+    pub keys: Vec<Key<[f32; 6]>>,
+}
+
 /// A mesh that some animation deforms: a slot and attachment name, and where its offsets
 /// live in a pose's deform buffer.
 #[derive(Debug, Clone, PartialEq)]
@@ -223,6 +231,7 @@ pub struct Animation {
     pub draw_order: Vec<DrawOrderKey>,
     pub events: Vec<EventKey>,
     pub ik: Vec<IkTimeline>,
+    pub transform: Vec<TransformTimeline>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -250,6 +259,8 @@ pub struct Document {
     pub update_order: Vec<usize>,
     /// Inverse kinematics constraints.
     pub ik: Vec<IkConstraint>,
+    /// Transform constraints.
+    pub transform: Vec<crate::TransformConstraint>,
     /// The pose update: bones and constraints interleaved, each after what it reads.
     pub steps: Vec<Step>,
     /// In setup draw order.

@@ -48,6 +48,9 @@ pub struct FileDocument {
     /// Inverse kinematics constraints, evaluated between the bone updates.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub ik: Vec<FileIk>,
+    /// Transform constraints (Spine's): bones take part of a target bone's transform.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub transform: Vec<FileTransform>,
     /// Meshes simulated as Verlet cloth.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub cloth: Vec<FileCloth>,
@@ -110,6 +113,49 @@ pub struct FileIk {
     /// CCD and FABRIK: per bone `[min, max]` degrees relative to its parent (default none).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub limits: Vec<[f32; 2]>,
+}
+
+/// Moves bones towards a target bone's transform, as Spine 4.2's transform constraint:
+/// in world space (default) or local space, absolute (towards the target plus the offsets)
+/// or relative (adding the target's transform plus the offsets). Mixes lie in 0–1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+pub struct FileTransform {
+    pub name: String,
+    /// The constrained bones, updated in this order.
+    pub bones: Vec<String>,
+    pub target: String,
+    /// Offsets added to the target's values: degrees, units, scale, degrees.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub rotation: f32,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub x: f32,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub y: f32,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub scale_x: f32,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub scale_y: f32,
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub shear_y: f32,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix_rotate: f32,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix_x: f32,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix_y: f32,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix_scale_x: f32,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix_scale_y: f32,
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub mix_shear_y: f32,
+    /// Read and write local transforms instead of world transforms.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub local: bool,
+    /// Add the target's transform instead of moving towards it.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub relative: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -320,6 +366,31 @@ pub struct FileAnimation {
     /// IK constraint name → keyed mix and bend direction.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub ik: BTreeMap<String, Vec<FileIkKey>>,
+    /// Transform constraint name → keyed mixes.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub transform: BTreeMap<String, Vec<FileTransformKey>>,
+}
+
+/// A transform constraint's six mixes from `time` on, interpolated by the curve; each
+/// defaults to the constraint's own.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+pub struct FileTransformKey {
+    pub time: f32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix_rotate: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix_x: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix_y: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix_scale_x: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix_scale_y: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mix_shear_y: Option<f32>,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub curve: FileCurve,
 }
 
 /// An IK constraint's mix (interpolated by the curve) and bend direction (held until the

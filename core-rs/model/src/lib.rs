@@ -16,7 +16,7 @@ mod image_asset;
 mod validate;
 
 pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};
-pub use constraints::{IkConstraint, Step};
+pub use constraints::{IkConstraint, Step, TransformConstraint, TransformValues};
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
 pub use curve::{Bezier, Curve, Shape};
 pub use document::*;

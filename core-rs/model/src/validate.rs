@@ -31,6 +31,7 @@ struct Names<'a> {
     slots: &'a HashMap<&'a str, usize>,
     events: &'a HashMap<&'a str, usize>,
     ik: &'a HashMap<&'a str, usize>,
+    transform: &'a HashMap<&'a str, usize>,
 }
 
 pub(crate) struct Validator<'a> {
@@ -112,6 +113,7 @@ impl<'a> Validator<'a> {
         let animation_index = self.names("animations", file.animations.iter().map(|a| a.name.as_str()));
         self.names("blendSpaces", file.blend_spaces.iter().map(|b| b.name.as_str()));
         let ik_index = self.names("ik", file.ik.iter().map(|k| k.name.as_str()));
+        let transform_index = self.names("transform", file.transform.iter().map(|k| k.name.as_str()));
 
         let bones = self.bones(&bone_index);
         let update_order = self.update_order(&bones);
@@ -129,13 +131,23 @@ impl<'a> Validator<'a> {
             .animations
             .iter()
             .map(|a| {
-                let names = Names { bones: &bone_index, slots: &slot_index, events: &event_index, ik: &ik_index };
+                let names = Names {
+                    bones: &bone_index,
+                    slots: &slot_index,
+                    events: &event_index,
+                    ik: &ik_index,
+                    transform: &transform_index,
+                };
                 self.animation(a, &names, &events, &skins)
             })
             .collect();
         let blend_spaces = self.blend_spaces(&animation_index);
         let mut found = Vec::new();
         let ik = crate::constraints::ik_constraints(&file.ik, &bones, &bone_index, &mut |p, w| found.push((p, w)));
+        let transform =
+            crate::constraints::transform_constraints(&file.transform, &bone_index, MAX_MAGNITUDE, &mut |p, w| {
+                found.push((p, w))
+            });
         for (path, what) in found {
             self.problem(path, what);
         }
@@ -144,12 +156,14 @@ impl<'a> Validator<'a> {
         if !self.problems.is_empty() {
             return Err(LoadError::Invalid(self.problems));
         }
-        let steps = crate::constraints::steps(&bones, &update_order, &ik).map_err(|e| LoadError::Invalid(vec![e]))?;
+        let steps = crate::constraints::steps(&bones, &update_order, &ik, &transform)
+            .map_err(|e| LoadError::Invalid(vec![e]))?;
         Ok(Document {
             name: file.name.clone(),
             bones,
             update_order,
             ik,
+            transform,
             steps,
             slots,
             skins,
@@ -736,6 +750,39 @@ impl<'a> Validator<'a> {
                 .collect();
             ik.push(IkTimeline { ik: index, keys: sorted(keys) });
         }
+        let mut transform = Vec::with_capacity(anim.transform.len());
+        for (name, keys) in &anim.transform {
+            let path = format!("{base}.transform.{name}");
+            let Some((index, c)) =
+                names.transform.get(name.as_str()).and_then(|&i| Some((i, self.file.transform.get(i)?)))
+            else {
+                self.problem(path, "no transform constraint has this name");
+                continue;
+            };
+            let keys = keys
+                .iter()
+                .enumerate()
+                .map(|(i, k)| {
+                    let key_path = format!("{path}[{i}]");
+                    let mixes = [
+                        ("mixRotate", k.mix_rotate.unwrap_or(c.mix_rotate)),
+                        ("mixX", k.mix_x.unwrap_or(c.mix_x)),
+                        ("mixY", k.mix_y.unwrap_or(c.mix_y)),
+                        ("mixScaleX", k.mix_scale_x.unwrap_or(c.mix_scale_x)),
+                        ("mixScaleY", k.mix_scale_y.unwrap_or(c.mix_scale_y)),
+                        ("mixShearY", k.mix_shear_y.unwrap_or(c.mix_shear_y)),
+                    ];
+                    for (field, mix) in mixes {
+                        if !(0.0..=1.0).contains(&mix) {
+                            self.problem(format!("{key_path}.{field}"), format!("{mix}; a mix lies in [0, 1]"));
+                        }
+                    }
+                    let value = mixes.map(|(_, m)| m);
+                    self.key(&key_path, k.time, &value, value, &k.curve)
+                })
+                .collect();
+            transform.push(TransformTimeline { transform: index, keys: sorted(keys) });
+        }
         if self.keys > MAX_KEYS {
             self.problem(&base, format!("the document has more than {MAX_KEYS} keys"));
         }
@@ -749,6 +796,7 @@ impl<'a> Validator<'a> {
                 ]
             }))
             .chain(ik.iter().map(|t| last_time(&t.keys)))
+            .chain(transform.iter().map(|t| last_time(&t.keys)))
             .chain(draw_order.last().map(|k| k.time))
             .chain(keyed_events.last().map(|k| k.time))
             .fold(0.0f32, f32::max);
@@ -776,7 +824,17 @@ impl<'a> Validator<'a> {
         }
         let last_deform = deform.iter().filter_map(|t| t.keys.last()).map(|k| k.time).fold(0.0f32, f32::max);
         let duration = if anim.duration.is_none() { duration.max(last_deform) } else { duration };
-        Animation { name: anim.name.clone(), duration, bones, slots, deform, draw_order, events: keyed_events, ik }
+        Animation {
+            name: anim.name.clone(),
+            duration,
+            bones,
+            slots,
+            deform,
+            draw_order,
+            events: keyed_events,
+            ik,
+            transform,
+        }
     }
 
     fn blend_spaces(&mut self, animation_index: &HashMap<&str, usize>) -> Vec<BlendSpace> {

@@ -226,3 +226,25 @@ fn deform_keys_need_one_offset_per_vertex_of_a_mesh() {
     let p = mesh_problems(region, r#"[{"time":0}]"#);
     assert!(p.contains(&"animations.a.deform.sleeve.sleeve: only mesh attachments can be deformed".into()), "{p:?}");
 }
+
+#[test]
+fn a_transform_constraint_writes_only_what_differs_from_the_defaults() {
+    let json = r#"{"format":"gelenk","version":1,"bones":[{"name":"a"},{"name":"b"}],
+        "transform":[{"name":"t","bones":["b"],"target":"a","x":2,"mixY":0.5,"local":true}]}"#;
+    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let t = &file.transform[0];
+    assert_eq!((t.mix_rotate, t.mix_y, t.scale_x, t.relative), (1.0, 0.5, 0.0, false));
+    let written = serde_json::to_value(&file).unwrap();
+    assert_eq!(
+        written["transform"][0],
+        serde_json::json!({"name":"t","bones":["b"],"target":"a","x":2.0,"mixY":0.5,"local":true})
+    );
+    let doc = Document::from_file(file, &[]).unwrap();
+    assert_eq!(doc.transform[0].mix.to_array(), [1.0, 1.0, 0.5, 1.0, 1.0, 1.0]);
+    // Repeated names are named like any other.
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"a"},{"name":"b"}],
+            "transform":[{"name":"t","bones":["b"],"target":"a"},{"name":"t","bones":["b"],"target":"a"}]}"#,
+    );
+    assert_eq!(p, ["transform.t: the name is used twice; names must be unique"]);
+}

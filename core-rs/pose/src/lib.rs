@@ -10,6 +10,7 @@ mod geometry;
 mod ik;
 mod query;
 mod skinning;
+mod transform;
 
 pub use affine::{sin_cos_degrees, Affine};
 pub use geometry::region_corners;
@@ -17,7 +18,7 @@ pub use query::{content_bounds, pick_bone, pick_slot, pose_bounds};
 pub use skinning::{bind_positions, mesh_vertices, shown, skin_vertices, Shown};
 
 use gelenk_anim::{LocalPose, Mixer, PlayOptions, Source};
-use gelenk_model::{Document, Inherit, Step};
+use gelenk_model::{Document, Inherit, Step, TransformValues};
 
 /// Floats per bone in [`Instance::world_buffer`]: a, b, c, d, x, y.
 pub const WORLD_STRIDE: usize = 6;
@@ -128,8 +129,9 @@ impl Instance {
         &self.local
     }
 
-    /// Evaluates the mixer, then the update list: bones by forward kinematics and IK
-    /// constraints between them (they turn their chain's local pose before it updates).
+    /// Evaluates the mixer, then the update list: bones by forward kinematics, IK
+    /// constraints between them (they turn their chain's local pose before it updates) and
+    /// transform constraints (after their bones updated, before the bones below them).
     pub fn update(&mut self, doc: &Document) {
         self.mixer.apply(doc, &mut self.local);
         fk::local_matrices(&self.local.bones, &mut self.matrices);
@@ -158,6 +160,21 @@ impl Instance {
                             }
                         }
                     }
+                }
+                Step::Transform(t) => {
+                    let (Some(constraint), Some(&[rotate, x, y, scale_x, scale_y, shear_y])) =
+                        (doc.transform.get(t), self.local.transform.get(t))
+                    else {
+                        continue;
+                    };
+                    transform::apply(
+                        constraint,
+                        TransformValues { rotate, x, y, scale_x, scale_y, shear_y },
+                        &doc.bones,
+                        &mut self.local.bones,
+                        &mut self.matrices,
+                        &mut self.world,
+                    );
                 }
             }
         }

@@ -7,7 +7,8 @@ use crate::report::{feature, Report};
 use crate::skeleton::Skeleton;
 use gelenk_model::file::{
     CurveName, FileAnimation, FileAttachmentKey, FileBoneTimelines, FileColorKey, FileCurve, FileDeformKey,
-    FileDrawOrderKey, FileEventKey, FileIkKey, FileSlotTimelines, FileValueKey, FileVectorKey, IkBend,
+    FileDrawOrderKey, FileEventKey, FileIkKey, FileSlotTimelines, FileTransformKey, FileValueKey, FileVectorKey,
+    IkBend,
 };
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -32,6 +33,7 @@ fn read_animation(name: &str, a: At, skeleton: &Skeleton, report: &mut Report) -
         draw_order: Vec::new(),
         events: Vec::new(),
         ik: BTreeMap::new(),
+        transform: BTreeMap::new(),
     };
     // Spine's duration is its last key's time over all timelines, the dropped ones too.
     let last = last_time(a.value);
@@ -75,12 +77,18 @@ fn read_animation(name: &str, a: At, skeleton: &Skeleton, report: &mut Report) -
                     anim.ik.insert(ik.to_string(), read_ik(At { value, path: &ipath }, setup, report)?);
                 }
             }
-            "transform" | "path" | "physics" => {
-                let what = match key.as_str() {
-                    "transform" => feature::TRANSFORM_TIMELINE,
-                    "path" => feature::PATH_TIMELINE,
-                    _ => feature::PHYSICS_TIMELINE,
-                };
+            "transform" => {
+                for (name, value) in at.entries_here()? {
+                    let tpath = join(&path, name);
+                    let Some(setup) = skeleton.transform_setup.get(name) else {
+                        return err(&tpath, format!("no transform constraint named '{name}'"));
+                    };
+                    let keys = read_transform(At { value, path: &tpath }, *setup, report)?;
+                    anim.transform.insert(name.to_string(), keys);
+                }
+            }
+            "path" | "physics" => {
+                let what = if key == "path" { feature::PATH_TIMELINE } else { feature::PHYSICS_TIMELINE };
                 for (name, _) in at.entries_here()? {
                     report.add(what, &join(&path, name));
                 }
@@ -440,6 +448,54 @@ fn read_slot(s: At, slot: &str, skeleton: &Skeleton, report: &mut Report) -> Res
 }
 
 /// `setup`: the constraint's mix and bendPositive, shown before its first key.
+/// A transform timeline: six mixes per key, `mixY` defaulting to the key's `mixX` and
+/// `mixScaleY` to its `mixScaleX` (as Spine reads them); one curve serves all six.
+fn read_transform(keys: At, setup: [f64; 6], report: &mut Report) -> Res<Vec<FileTransformKey>> {
+    let mut chans: Vec<Channel> =
+        setup.iter().map(|&constant| Channel { keys: Vec::new(), angle: false, constant }).collect();
+    for (i, value) in keys.items()?.iter().enumerate() {
+        let path = index(keys.path, i);
+        let k = At { value, path: &path };
+        let time = key_time(&k)?;
+        let curves = read_curve(k, 6)?;
+        let (x, scale_x) = (k.num("mixX", 1.0)?, k.num("mixScaleX", 1.0)?);
+        let values = [
+            ("mixRotate", k.num("mixRotate", 1.0)?),
+            ("mixX", x),
+            ("mixY", k.num("mixY", x)?),
+            ("mixScaleX", scale_x),
+            ("mixScaleY", k.num("mixScaleY", scale_x)?),
+            ("mixShearY", k.num("mixShearY", 1.0)?),
+        ];
+        for (j, (field, v)) in values.into_iter().enumerate() {
+            if !(0.0..=1.0).contains(&v) {
+                return err(&join(&path, field), format!("{v}; a mix lies in 0–1"));
+            }
+            chans[j].keys.push(Key { time, value: v, curve: curves[j] });
+        }
+    }
+    for c in &mut chans {
+        c.keys.sort_by(|a, b| a.time.total_cmp(&b.time));
+    }
+    let out = build(&chans, report, keys.path);
+    Ok(out
+        .into_iter()
+        .map(|(time, v, curve)| {
+            let m = |j: usize| Some(v[j].clamp(0.0, 1.0) as f32);
+            FileTransformKey {
+                time: time as f32,
+                mix_rotate: m(0),
+                mix_x: m(1),
+                mix_y: m(2),
+                mix_scale_x: m(3),
+                mix_scale_y: m(4),
+                mix_shear_y: m(5),
+                curve,
+            }
+        })
+        .collect())
+}
+
 fn read_ik(keys: At, setup: (f64, bool), report: &mut Report) -> Res<Vec<FileIkKey>> {
     let mut chans = channels(keys, &[("mix", 1.0), ("softness", 0.0)], false)?;
     chans[0].constant = setup.0;

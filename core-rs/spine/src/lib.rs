@@ -3,10 +3,12 @@
 
 mod animations;
 pub mod atlas;
+mod bundle;
 mod curves;
 mod json;
 pub mod report;
 pub mod skeleton;
 
+pub use bundle::{import_with_atlas, BundleError};
 pub use report::Report;
 pub use skeleton::{import, Import, ImportError, SUPPORTED_VERSION};

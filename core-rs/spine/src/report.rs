@@ -30,7 +30,7 @@ impl Report {
     }
 }
 
-/// One line per feature: `3 × transform constraint (dropped), first at transform[0]`.
+/// One line per feature: `3 × path constraint (dropped), first at path[0]`.
 impl fmt::Display for Report {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if self.items.is_empty() {
@@ -45,7 +45,8 @@ impl fmt::Display for Report {
 
 /// The report's feature names, so that tests and callers can ask for counts.
 pub mod feature {
-    pub const TRANSFORM_CONSTRAINT: &str = "transform constraint (dropped)";
+    pub const TRANSFORM_BEFORE_IK: &str =
+        "transform constraint ordered before an IK constraint on the same bone (runs after it)";
     pub const PATH_CONSTRAINT: &str = "path constraint (dropped)";
     pub const PHYSICS_CONSTRAINT: &str = "physics constraint (dropped)";
     pub const CLIPPING: &str = "clipping attachment (dropped)";
@@ -65,7 +66,6 @@ pub mod feature {
     pub const IK_KEY_OPTION: &str = "IK key softness/compress/stretch change (dropped)";
     pub const SKIN_CONSTRAINTS: &str = "skin-specific bones or constraints (always active here)";
     pub const TOO_MANY_INFLUENCES: &str = "mesh vertex with more than 4 bones (strongest 4 kept)";
-    pub const TRANSFORM_TIMELINE: &str = "transform constraint timeline (dropped)";
     pub const PATH_TIMELINE: &str = "path constraint timeline (dropped)";
     pub const PHYSICS_TIMELINE: &str = "physics timeline (dropped)";
     pub const SEQUENCE_TIMELINE: &str = "sequence timeline (dropped)";

@@ -6,7 +6,7 @@ use crate::json::{err, format_color, index, join, parse_color, At, Res};
 use crate::report::{feature, Report};
 use gelenk_model::file::{
     BlendMode, FileAttachment, FileBone, FileDocument, FileEvent, FileIk, FileImage, FileInfluence, FileMesh,
-    FileRegion, FileSkin, FileSlot, IkBend, IkKind, Inherit,
+    FileRegion, FileSkin, FileSlot, FileTransform, IkBend, IkKind, Inherit,
 };
 use gelenk_model::{Document, LoadError};
 use serde_json::Value;
@@ -76,6 +76,8 @@ pub(crate) struct Skeleton {
     pub slot_darks: Vec<[f64; 3]>,
     /// IK constraint → setup (mix, bend positive).
     pub ik_setup: HashMap<String, (f64, bool)>,
+    /// Transform constraint → setup mixes (rotate, x, y, scale x, scale y, shear y).
+    pub transform_setup: HashMap<String, [f64; 6]>,
     pub events: Vec<String>,
     /// (skin, slot, attachment) → mesh.
     pub meshes: HashMap<(String, String, String), MeshInfo>,
@@ -125,6 +127,7 @@ pub fn import(json: &str, images: &dyn Fn(&str) -> Option<Vec<u8>>) -> Result<Im
         animations: Vec::new(),
         blend_spaces: Vec::new(),
         ik: Vec::new(),
+        transform: Vec::new(),
         cloth: Vec::new(),
     };
     file.bones = read_bones(root, &mut report)?;
@@ -132,11 +135,8 @@ pub fn import(json: &str, images: &dyn Fn(&str) -> Option<Vec<u8>>) -> Result<Im
     file.slots = read_slots(root, &bone_names)?;
     let slot_names: Vec<String> = file.slots.iter().map(|s| s.name.clone()).collect();
     file.ik = read_ik(root, &bone_names, &mut report)?;
-    for (key, what) in [
-        ("transform", feature::TRANSFORM_CONSTRAINT),
-        ("path", feature::PATH_CONSTRAINT),
-        ("physics", feature::PHYSICS_CONSTRAINT),
-    ] {
+    file.transform = read_transform(root, &bone_names, &mut report)?;
+    for (key, what) in [("path", feature::PATH_CONSTRAINT), ("physics", feature::PHYSICS_CONSTRAINT)] {
         for i in 0..root.array(key)?.len() {
             report.add(what, &index(key, i));
         }
@@ -164,6 +164,14 @@ pub fn import(json: &str, images: &dyn Fn(&str) -> Option<Vec<u8>>) -> Result<Im
             })
             .collect(),
         ik_setup: file.ik.iter().map(|c| (c.name.clone(), (c.mix as f64, c.bend == IkBend::Positive))).collect(),
+        transform_setup: file
+            .transform
+            .iter()
+            .map(|t| {
+                let m = [t.mix_rotate, t.mix_x, t.mix_y, t.mix_scale_x, t.mix_scale_y, t.mix_shear_y];
+                (t.name.clone(), m.map(f64::from))
+            })
+            .collect(),
         events: Vec::new(),
         meshes: HashMap::new(),
         defined: Default::default(),
@@ -366,6 +374,87 @@ fn read_ik(root: At, bones: &[String], report: &mut Report) -> Res<Vec<FileIk>> 
         });
     }
     Ok(out)
+}
+
+/// Spine's transform constraints, in Spine's `order` (stable for equal orders: then their
+/// order in the file), which is our order among transform constraints on the same bones.
+fn read_transform(root: At, bones: &[String], report: &mut Report) -> Res<Vec<FileTransform>> {
+    let mut out = Vec::new();
+    let ik = root.array("ik")?;
+    for (i, value) in root.array("transform")?.iter().enumerate() {
+        let path = index("transform", i);
+        let c = At { value, path: &path };
+        let name = c.required_string("name")?.to_string();
+        let chain_path = join(&path, "bones");
+        let mut constrained = Vec::new();
+        for (j, b) in c.array("bones")?.iter().enumerate() {
+            match b.as_str() {
+                Some(b) if constrained.iter().any(|n| n == b) => {
+                    return err(&index(&chain_path, j), format!("bone '{b}' is listed twice"))
+                }
+                Some(b) if bones.iter().any(|n| n == b) => constrained.push(b.to_string()),
+                Some(b) => return err(&index(&chain_path, j), format!("no bone named '{b}'")),
+                None => return err(&index(&chain_path, j), "expected a bone name"),
+            }
+        }
+        if constrained.is_empty() {
+            return err(&chain_path, "a transform constraint needs at least one bone");
+        }
+        let target = c.required_string("target")?.to_string();
+        if !bones.contains(&target) {
+            return err(&join(&path, "target"), format!("no bone named '{target}'"));
+        }
+        if constrained.contains(&target) {
+            return err(&join(&path, "target"), format!("'{target}' is also one of the constrained bones"));
+        }
+        let mix = |key: &str, default: f32| -> Res<f32> {
+            let v = c.f32(key, default)?;
+            if (0.0..=1.0).contains(&v) {
+                Ok(v)
+            } else {
+                err(&join(&path, key), format!("{v}; a mix lies in 0–1"))
+            }
+        };
+        let (mix_x, mix_scale_x) = (mix("mixX", 1.0)?, mix("mixScaleX", 1.0)?);
+        if c.boolean("skin", false)? {
+            report.add(feature::SKIN_CONSTRAINTS, &path);
+        }
+        let order = c.int("order", 0)?;
+        // Spine runs constraints by `order`; here IK on a bone always runs before the
+        // transform constraints on it.
+        let before_ik = ik.iter().any(|k| {
+            let on = |b: &Value| b.as_str().is_some_and(|b| constrained.iter().any(|n| n == b));
+            let ik_order = k.get("order").and_then(Value::as_i64).unwrap_or(0);
+            ik_order > order && k.get("bones").and_then(Value::as_array).is_some_and(|bs| bs.iter().any(on))
+        });
+        if before_ik {
+            report.add(feature::TRANSFORM_BEFORE_IK, &path);
+        }
+        out.push((
+            order,
+            FileTransform {
+                name,
+                bones: constrained,
+                target,
+                rotation: c.f32("rotation", 0.0)?,
+                x: c.f32("x", 0.0)?,
+                y: c.f32("y", 0.0)?,
+                scale_x: c.f32("scaleX", 0.0)?,
+                scale_y: c.f32("scaleY", 0.0)?,
+                shear_y: c.f32("shearY", 0.0)?,
+                mix_rotate: mix("mixRotate", 1.0)?,
+                mix_x,
+                mix_y: mix("mixY", mix_x)?,
+                mix_scale_x,
+                mix_scale_y: mix("mixScaleY", mix_scale_x)?,
+                mix_shear_y: mix("mixShearY", 1.0)?,
+                local: c.boolean("local", false)?,
+                relative: c.boolean("relative", false)?,
+            },
+        ));
+    }
+    out.sort_by_key(|(order, _)| *order);
+    Ok(out.into_iter().map(|(_, t)| t).collect())
 }
 
 fn read_events(root: At, report: &mut Report) -> Res<Vec<FileEvent>> {

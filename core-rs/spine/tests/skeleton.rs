@@ -416,7 +416,10 @@ fn report_counts_what_cannot_be_imported() {
     }));
     let import = run(&rig);
     let r = &import.report;
-    assert_eq!(r.count(feature::TRANSFORM_CONSTRAINT), 2, "{r}");
+    // Both transform constraints are imported now, with Spine's defaults (mixes 1).
+    let names: Vec<&str> = import.file.transform.iter().map(|t| t.name.as_str()).collect();
+    assert_eq!(names, ["t1", "t2"]);
+    assert!(import.file.transform.iter().all(|t| t.mix_rotate == 1.0 && t.mix_y == 1.0 && !t.local));
     assert_eq!(r.count(feature::CLIPPING), 1, "{r}");
     assert_eq!(r.count(feature::POINT), 1, "{r}");
     // A sequence shows its setup frame: path + (start + setup) padded to `digits`.
@@ -426,14 +429,19 @@ fn report_counts_what_cannot_be_imported() {
     assert_eq!(r.count(feature::ATTACHMENT_NOT_IMPORTED), 1, "{r}");
     assert_eq!(import.file.slots[1].attachment, None);
     assert_eq!(r.count(feature::IK_SOFTNESS), 1, "{r}");
-    assert_eq!(r.count(feature::TRANSFORM_TIMELINE), 1, "{r}");
+    // The transform timeline is imported: mixes keyed, mixY following mixX (default 1).
+    let keys = &import.file.animations[0].transform["t1"];
+    assert_eq!(
+        keys.iter().map(|k| (k.time, k.mix_rotate, k.mix_y)).collect::<Vec<_>>(),
+        [(0.0, Some(0.5), Some(1.0)), (2.0, Some(1.0), Some(1.0))]
+    );
     assert_eq!(r.count(feature::CURVE_APPROXIMATED), 1, "{r}");
     // shearx is linear, sheary a Bézier on its second span: their merge needs two curves there.
     assert_eq!(r.count(feature::XY_APPROXIMATED), 1, "{r}");
-    // The dropped transform timeline's key at 2 s still sets the animation's length.
+    // The transform timeline's key at 2 s sets the animation's length.
     assert_eq!(import.file.animations[0].duration, Some(2.0));
     let text = r.to_string();
-    assert!(text.contains("2 × transform constraint (dropped), first at transform[0]"), "{text}");
+    assert!(!text.contains("transform constraint (dropped)"), "{text}");
     assert!(text.contains("clipping attachment"), "{text}");
 }
 
@@ -769,4 +777,102 @@ fn before_its_first_key_a_timeline_shows_the_setup_pose() {
     }
     let ik = &import.file.animations[0].ik["k"];
     assert_eq!((ik[0].time, ik[0].mix), (0.0, Some(0.0)));
+}
+
+/// Spine 4.2's `TransformConstraint.applyAbsoluteWorld` on one bone, from its documented
+/// behaviour: turn towards the target's x axis, move to the target's offset point, scale the
+/// axes towards the target's lengths, turn the y axis towards the target's shear.
+fn spine_absolute_world(w: World, t: &World, off: [f64; 6], mix: [f64; 6]) -> World {
+    let [a, b, c, d, x, y] = w;
+    let wrap = |r: f64| {
+        if r > std::f64::consts::PI {
+            r - std::f64::consts::TAU
+        } else if r < -std::f64::consts::PI {
+            r + std::f64::consts::TAU
+        } else {
+            r
+        }
+    };
+    let r = wrap(t[2].atan2(t[0]) - c.atan2(a) + off[0].to_radians()) * mix[0];
+    let (sn, cs) = r.sin_cos();
+    let (mut a, mut b, mut c, mut d) = (cs * a - sn * c, cs * b - sn * d, sn * a + cs * c, sn * b + cs * d);
+    let p = apply(t, off[1], off[2]);
+    let (x, y) = (x + (p[0] - x) * mix[1], y + (p[1] - y) * mix[2]);
+    let s = a.hypot(c);
+    let k = (s + (t[0].hypot(t[2]) - s + off[3]) * mix[3]) / s;
+    a *= k;
+    c *= k;
+    let s = b.hypot(d);
+    let k = (s + (t[1].hypot(t[3]) - s + off[4]) * mix[4]) / s;
+    b *= k;
+    d *= k;
+    let by = d.atan2(b);
+    let r = wrap(t[3].atan2(t[1]) - t[2].atan2(t[0]) - (by - c.atan2(a)));
+    let angle = by + (r + off[5].to_radians()) * mix[5];
+    let s = b.hypot(d);
+    [a, angle.cos() * s, c, angle.sin() * s, x, y]
+}
+
+#[test]
+fn transform_constraints_pose_as_spine() {
+    let rig = skeleton(json!({
+        "bones": [
+            { "name": "root", "rotation": 8 },
+            { "name": "target", "parent": "root", "x": 40, "y": 25, "rotation": 70, "scaleX": 1.5, "scaleY": 0.5, "shearY": 12 },
+            { "name": "arm", "parent": "root", "x": -10, "y": 5, "rotation": -30, "scaleX": 0.8, "length": 30 },
+            { "name": "hand", "parent": "arm", "x": 30, "rotation": 20 },
+            { "name": "tail", "parent": "root", "x": 5, "rotation": 10, "scaleY": 2 }
+        ],
+        "transform": [
+            { "name": "follow", "order": 1, "bones": ["arm"], "target": "target", "rotation": 15, "x": 4, "y": -3,
+              "scaleX": 0.25, "shearY": 5, "mixRotate": 0.5, "mixX": 0.75, "mixScaleX": 0.5, "mixShearY": 0.25 },
+            { "name": "add", "order": 0, "bones": ["tail"], "target": "target", "local": true, "relative": true,
+              "rotation": 3, "mixRotate": 0.5, "mixX": 0.5, "mixScaleX": 0.25 }
+        ]
+    }));
+    let import = run(&rig);
+    assert!(import.report.is_empty(), "{}", import.report);
+    // Sorted by Spine's order; mixY and mixScaleY default to mixX and mixScaleX.
+    let t = &import.file.transform;
+    assert_eq!((t[0].name.as_str(), t[1].name.as_str()), ("add", "follow"));
+    assert_eq!((t[1].mix_y, t[1].mix_scale_y), (0.75, 0.5));
+    let (doc, instance) = posed(&import, None, 0.0);
+    let root = spine_world(None, &Local { rotation: 8.0, ..SETUP }, "normal");
+    let target_local = Local { x: 40.0, y: 25.0, rotation: 70.0, scale_x: 1.5, scale_y: 0.5, shear_y: 12.0, ..SETUP };
+    let target = spine_world(Some(&root), &target_local, "normal");
+    let arm = spine_world(Some(&root), &Local { x: -10.0, y: 5.0, rotation: -30.0, scale_x: 0.8, ..SETUP }, "normal");
+    let arm = spine_absolute_world(arm, &target, [15.0, 4.0, -3.0, 0.25, 0.0, 5.0], [0.5, 0.75, 0.75, 0.5, 0.5, 0.25]);
+    assert_world("arm", world_of(&doc, &instance, "arm"), &arm);
+    let hand = spine_world(Some(&arm), &Local { x: 30.0, rotation: 20.0, ..SETUP }, "normal");
+    assert_world("hand follows the constrained arm", world_of(&doc, &instance, "hand"), &hand);
+    // applyRelativeLocal: the target's local values (plus offsets) added in, mixed.
+    let tail = Local {
+        x: 5.0 + 40.0 * 0.5,
+        y: 25.0 * 0.5,
+        rotation: 10.0 + (70.0 + 3.0) * 0.5,
+        scale_x: (1.5 - 1.0) * 0.25 + 1.0,
+        // mixScaleY defaults to mixScaleX, mixShearY to 1.
+        scale_y: 2.0 * ((0.5 - 1.0) * 0.25 + 1.0),
+        shear_x: 0.0,
+        shear_y: 12.0,
+    };
+    assert_world("tail", world_of(&doc, &instance, "tail"), &spine_world(Some(&root), &tail, "normal"));
+}
+
+#[test]
+fn a_transform_constraint_that_spine_runs_before_ik_on_its_bone_is_reported() {
+    let rig = skeleton(json!({
+        "bones": [ { "name": "root" }, { "name": "a", "parent": "root", "length": 5 }, { "name": "t", "parent": "root", "x": 3 } ],
+        "ik": [ { "name": "aim", "order": 2, "bones": ["a"], "target": "t" } ],
+        "transform": [ { "name": "late", "order": 3, "bones": ["a"], "target": "t" },
+                       { "name": "early", "order": 1, "bones": ["a"], "target": "t", "mixRotate": 2 } ]
+    }));
+    // A mix outside 0–1 is refused with its path.
+    let e = import(&rig.to_string(), &any_image).expect_err("mixRotate 2");
+    assert!(e.to_string().contains("transform[1].mixRotate"), "{e}");
+    let mut rig = rig;
+    rig["transform"][1]["mixRotate"] = json!(0.5);
+    let import = run(&rig);
+    assert_eq!(import.report.count(feature::TRANSFORM_BEFORE_IK), 1, "{}", import.report);
+    assert_eq!(import.file.transform[0].name, "early", "listed by Spine's order");
 }

@@ -17,6 +17,8 @@ mod export;
 mod gpu;
 #[cfg(feature = "editor")]
 mod mesh;
+#[cfg(feature = "editor")]
+mod spine;
 
 use gelenk_anim::{bone_mask, MixerEvent, PlayOptions, Source, MAX_LAYERS};
 use gelenk_model::Document;

@@ -36,6 +36,7 @@ export const EDITOR_ONLY = [
   "generateMeshFromAlpha",
   "autoWeights",
   "exportRuntime",
+  "importSpine",
   "IkBench",
   "ClothBench",
   "SkinningBench",

@@ -43,17 +43,24 @@ export function createAssets(
   session: EditSession,
   view: OverlayView,
   status: StatusBar,
+  /** Takes a Spine skeleton among the files (with its atlas and images), if there is one. */
+  spine?: (files: readonly File[]) => Promise<boolean>,
 ): Assets {
   const input = el("input", {
     type: "file",
-    accept: "image/png,.png,.psd,image/vnd.adobe.photoshop",
+    accept: "image/png,.png,.psd,image/vnd.adobe.photoshop,.json,.atlas,.txt",
     multiple: true,
     hidden: true,
     id: "import-input",
   });
   const importButton = el(
     "button",
-    { type: "button", id: "import", class: "panel-action", title: "Import PNG or PSD files (or drop them here)" },
+    {
+      type: "button",
+      id: "import",
+      class: "panel-action",
+      title: "Import PNG or PSD files, or a Spine .json with its .atlas and PNGs (or drop them here)",
+    },
     "Import…",
   );
   const title = root.querySelector(".sidebar-title");
@@ -146,6 +153,7 @@ export function createAssets(
   attachButton.addEventListener("click", attachSelected);
 
   const importFiles = async (all: readonly File[]) => {
+    if (await spine?.(all)) return;
     for (const file of all.filter(isPsdFile)) {
       const layers = await importPsd(file, session, status);
       for (const image of layers) thumbs.set(image.id, URL.createObjectURL(image.png));

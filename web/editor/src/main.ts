@@ -33,6 +33,7 @@ import { attachReachTool } from "./reach-tool.js";
 import { offerRestore } from "./restore.js";
 import { attachSelectTool } from "./select-tool.js";
 import { EditSession } from "./session.js";
+import { createSpineImport } from "./spine-import.js";
 import { attachSplitters } from "./splitters.js";
 import { createToolStrip, createViewCorner } from "./tools.js";
 import { attachTransformTool } from "./transform-tool.js";
@@ -237,7 +238,7 @@ async function start(): Promise<void> {
   createHistoryPanel(historyPanel, session);
   attachUndoKeys(session);
   attachDeleteBone(session);
-  const assets = createAssets(assetsPanel, viewport, player, session, view, statusBar);
+  const assets = createAssets(assetsPanel, viewport, player, session, view, statusBar, (all) => spine.take(all));
   const help = createHelp();
   createViewCorner(viewportBar, camera, help.toggle);
   attachGrid(viewportBar, viewport.parentElement ?? stage, player, camera);
@@ -285,6 +286,7 @@ async function start(): Promise<void> {
     opened: () => camera.fit(),
     saved: (data, name) => void autosave.markSaved(data, name),
   });
+  const spine = createSpineImport(() => core.wasm.importSpine, files, statusBar);
   createToolStrip(viewportBar, viewport, {
     bone: boneTool,
     mirror: () => {
@@ -310,7 +312,8 @@ async function start(): Promise<void> {
     },
   });
 
-  // Files dropped on the viewport: a .gelenk opens, PNGs become assets.
+  // Files dropped on the viewport: a .gelenk opens, a Spine .json (with its atlas and
+  // images) is imported as the project (spine-import.ts), PNGs become assets.
   stage.addEventListener("dragover", (event) => {
     if (!event.dataTransfer?.types.includes("Files")) return;
     event.preventDefault();

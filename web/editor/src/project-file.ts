@@ -33,6 +33,11 @@ const TYPES = [{ description: "Gelenk project", accept: { "application/octet-str
 export interface ProjectFiles {
   /** Opens `file` in place of the current project (asking first when there are unsaved changes). */
   open(file: File): Promise<void>;
+  /**
+   * Opens `.gelenk` bytes made here (an import) as a new, unsaved project, asking first when
+   * there are unsaved changes; resolves with whether it was opened.
+   */
+  openBytes(bytes: Uint8Array, name: string): Promise<boolean>;
   /** Whether the document changed since it was opened or saved. */
   readonly dirty: boolean;
 }
@@ -207,6 +212,18 @@ export function createProjectFiles(host: HTMLElement, options: ProjectFileOption
   });
   return {
     open: (file) => openBytes(file, undefined),
+    openBytes: async (bytes, name) => {
+      if (!(await confirmDiscard())) return false;
+      let editor: Editor;
+      try {
+        editor = options.load(bytes);
+      } catch (error) {
+        status.error(`Could not open “${name}”: ${error instanceof Error ? error.message : String(error)}`);
+        return false;
+      }
+      replace(editor, undefined);
+      return true;
+    },
     get dirty() {
       return isDirty();
     },
