@@ -47,7 +47,7 @@ impl LocalPose {
                 .collect(),
             draw_order: (0..doc.slots.len()).collect(),
             deform: vec![[0.0; 2]; doc.deform_len()],
-            ik: doc.ik.iter().map(|c| IkValue { mix: c.mix, bend: c.bend }).collect(),
+            ik: doc.ik.iter().map(|c| IkValue { mix: c.mix, softness: c.softness, bend: c.bend }).collect(),
             transform: doc.transform.iter().map(|c| c.mix.to_array()).collect(),
         }
     }
@@ -104,6 +104,7 @@ impl LocalPose {
         for (c, (a, b)) in self.ik.iter_mut().zip(&other.ik).enumerate() {
             if mask.has(ik_bone(doc, c)) {
                 a.mix = lerp(a.mix, b.mix, x);
+                a.softness = lerp(a.softness, b.softness, x);
                 if x >= 0.5 {
                     a.bend = b.bend;
                 }

@@ -706,6 +706,7 @@ fn add_difference(doc: &Document, pose: &mut LocalPose, result: &LocalPose, weig
     for (c, ((p, r), setup)) in pose.ik.iter_mut().zip(&result.ik).zip(&doc.ik).enumerate() {
         if mask.has(ik_bone(doc, c)) {
             p.mix += weight * (r.mix - setup.mix);
+            p.softness += weight * (r.softness - setup.softness);
         }
     }
     for (c, ((p, r), setup)) in pose.transform.iter_mut().zip(&result.transform).zip(&doc.transform).enumerate() {

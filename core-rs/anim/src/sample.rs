@@ -40,10 +40,10 @@ impl<const N: usize> Interpolate for [f32; N] {
     }
 }
 
-/// The mix interpolates; the bend direction holds until the next key.
+/// The mix and softness interpolate; the bend direction holds until the next key.
 impl Interpolate for gelenk_model::IkValue {
     fn interpolate(a: Self, b: Self, x: f32) -> Self {
-        Self { mix: lerp(a.mix, b.mix, x), bend: a.bend }
+        Self { mix: lerp(a.mix, b.mix, x), softness: lerp(a.softness, b.softness, x), bend: a.bend }
     }
 }
 

@@ -551,6 +551,8 @@ fn add_ik(
         bend: Default::default(),
         stretch: false,
         compress: false,
+        uniform: false,
+        softness: 0.0,
         iterations: None,
         tolerance: None,
         limits: Vec::new(),

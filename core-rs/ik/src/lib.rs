@@ -1,7 +1,9 @@
-//! Inverse kinematics for 2D chains of bones: [`two_bone`] (analytic, law of cosines),
-//! [`aim`] (one bone), [`ccd`] (cyclic coordinate descent for longer chains with joint
-//! limits), [`fabrik`] (forward and backward reaching, for the same chains), plus [`mix_angle`] to blend a solve with the keyed pose and [`local_rotation`] to
-//! turn a solved world direction into a bone's local rotation.
+//! Inverse kinematics for 2D chains of bones: [`two_bone`] (analytic, law of cosines) with
+//! [`soften_target`] (Spine's softness), [`aim`] (one bone) with [`length_factor`] (its
+//! stretch and compress), [`ccd`] (cyclic coordinate descent for longer chains with joint
+//! limits), [`fabrik`] (forward and backward reaching, for the same chains), plus
+//! [`mix_angle`] to blend a solve with the keyed pose and [`local_rotation`] to turn a
+//! solved world direction into a bone's local rotation.
 //!
 //! Pure functions over plain numbers: no document, no pose, nothing from the other Gelenk
 //! crates, so the pose runtime can call them between its bone updates.
@@ -22,4 +24,4 @@ pub mod workload;
 pub use angle::{aim, local_rotation, mix_angle};
 pub use ccd::{ccd, Ccd, CcdResult, Joint};
 pub use fabrik::fabrik;
-pub use two_bone::{two_bone, Bend, TwoBone, TwoBonePose};
+pub use two_bone::{length_factor, soften_target, two_bone, Bend, TwoBone, TwoBonePose};

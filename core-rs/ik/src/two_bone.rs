@@ -109,3 +109,43 @@ pub fn two_bone(ik: &TwoBone) -> TwoBonePose {
     };
     TwoBonePose { upper_angle: wrap180(upper_angle) as f32, lower_angle: lower_angle as f32, scale: scale as f32 }
 }
+
+/// Spine's IK softness: where the target is within `softness` of the chain's full reach
+/// (`reach` from `origin`), the returned target is pulled towards the origin so that the
+/// chain straightens gradually instead of snapping straight at full reach.
+///
+/// With d the distance to the target and s = d − reach + softness (how far the target is
+/// inside the soft zone), nothing changes while s ≤ 0; else the target moves in to the
+/// distance d − (s − softness·(1 − p²)), with p = min(1, s / 2·softness) − 1. So it reaches
+/// full reach only at d = reach + softness, and from there on stays `softness` closer than
+/// the target. Non-positive or non-finite softness, or a target on the origin, changes nothing.
+pub fn soften_target(origin: [f32; 2], target: [f32; 2], reach: f32, softness: f32) -> [f32; 2] {
+    let (dx, dy) = (target[0] as f64 - origin[0] as f64, target[1] as f64 - origin[1] as f64);
+    let distance = (dx * dx + dy * dy).sqrt();
+    let (reach, softness) = (reach as f64, softness as f64);
+    if !(softness > 0.0 && softness.is_finite() && distance > 0.0 && distance.is_finite() && reach.is_finite()) {
+        return target;
+    }
+    let inside = distance - reach + softness;
+    if inside <= 0.0 {
+        return target;
+    }
+    let p = (inside / (2.0 * softness)).min(1.0) - 1.0;
+    let pull = (inside - softness * (1.0 - p * p)) / distance;
+    [(target[0] as f64 - pull * dx) as f32, (target[1] as f64 - pull * dy) as f32]
+}
+
+/// The factor that stretch (target farther than `length`) or compress (target closer)
+/// scales a bone's length by so that its tip reaches a target `distance` away, blended
+/// with 1 by `mix`; 1 when neither applies or the bone has no length.
+pub fn length_factor(length: f32, distance: f32, stretch: bool, compress: bool, mix: f32) -> f32 {
+    let (length, distance) = (length as f64, distance as f64);
+    if !(length > 1e-4 && length.is_finite() && distance.is_finite() && mix.is_finite()) {
+        return 1.0;
+    }
+    if (stretch && distance > length) || (compress && distance < length) {
+        ((distance / length - 1.0) * mix as f64 + 1.0).min(f32::MAX as f64) as f32
+    } else {
+        1.0
+    }
+}

@@ -18,6 +18,8 @@ pub struct IkConstraint {
     pub bend: IkBend,
     pub stretch: bool,
     pub compress: bool,
+    pub uniform: bool,
+    pub softness: f32,
     pub iterations: u32,
     pub tolerance: f32,
     /// Per bone `[min, max]` degrees relative to its parent (`[-180, 180]` when free).
@@ -216,6 +218,10 @@ pub(crate) fn ik_constraints(
             problem(format!("{path}.mix"), format!("{}; mix lies in [0, 1]", ik.mix));
             ok = false;
         }
+        if !(ik.softness.is_finite() && ik.softness >= 0.0) {
+            problem(format!("{path}.softness"), format!("{}; a distance of 0 or more", ik.softness));
+            ok = false;
+        }
         let iterations = ik.iterations.unwrap_or(10);
         if !(1..=MAX_ITERATIONS).contains(&iterations) {
             problem(format!("{path}.iterations"), format!("{iterations}; 1 to {MAX_ITERATIONS}"));
@@ -243,6 +249,8 @@ pub(crate) fn ik_constraints(
                 bend: ik.bend,
                 stretch: ik.stretch,
                 compress: ik.compress,
+                uniform: ik.uniform,
+                softness: ik.softness,
                 iterations,
                 tolerance,
                 limits,

@@ -148,10 +148,11 @@ pub struct SlotTimeline {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IkValue {
     pub mix: f32,
+    pub softness: f32,
     pub bend: crate::IkBend,
 }
 
-/// Keys of one IK constraint: the mix interpolates by the curves, the bend holds.
+/// Keys of one IK constraint: the mix and softness interpolate by the curves, the bend holds.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct IkTimeline {
     /// Index into [`Document::ik`].

@@ -98,12 +98,19 @@ pub struct FileIk {
     /// Two-bone: which way the middle joint bends.
     #[serde(default, skip_serializing_if = "is_default")]
     pub bend: IkBend,
-    /// Two-bone: scale the bones to reach a target out of reach.
+    /// Aim and two-bone: scale the bones to reach a target out of reach.
     #[serde(default, skip_serializing_if = "is_default")]
     pub stretch: bool,
-    /// Two-bone: scale the bones down for a target too close.
+    /// Aim and two-bone: scale the bones down for a target too close.
     #[serde(default, skip_serializing_if = "is_default")]
     pub compress: bool,
+    /// Aim and two-bone: stretch and compress scale the bones' width (y) with their length.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub uniform: bool,
+    /// Two-bone: within this distance of full reach the chain slows as it straightens
+    /// (Spine's softness, in the chain's parent's units; 0 is off).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub softness: f32,
     /// CCD and FABRIK: sweeps (passes) at most (default 10).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub iterations: Option<u32>,
@@ -401,6 +408,8 @@ pub struct FileIkKey {
     pub time: f32,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mix: Option<f32>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub softness: Option<f32>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bend: Option<IkBend>,
     #[serde(default, skip_serializing_if = "is_default")]

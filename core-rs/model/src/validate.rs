@@ -744,8 +744,12 @@ impl<'a> Validator<'a> {
                     if !(0.0..=1.0).contains(&mix) {
                         self.problem(format!("{key_path}.mix"), format!("{mix}; mix lies in [0, 1]"));
                     }
-                    let value = IkValue { mix, bend: k.bend.unwrap_or(constraint.bend) };
-                    self.key(&key_path, k.time, &[mix], value, &k.curve)
+                    let softness = k.softness.unwrap_or(constraint.softness);
+                    if !(softness.is_finite() && softness >= 0.0) {
+                        self.problem(format!("{key_path}.softness"), format!("{softness}; a distance of 0 or more"));
+                    }
+                    let value = IkValue { mix, softness, bend: k.bend.unwrap_or(constraint.bend) };
+                    self.key(&key_path, k.time, &[mix, softness], value, &k.curve)
                 })
                 .collect();
             ik.push(IkTimeline { ik: index, keys: sorted(keys) });

@@ -64,6 +64,11 @@ impl Affine {
         [self.a, self.b, self.c, self.d, self.x, self.y].iter().fold(true, |all, v| all & v.is_finite())
     }
 
+    /// How much the transform scales areas, as a length factor (exact for uniform scale).
+    pub fn scale(&self) -> f32 {
+        (self.a * self.d - self.b * self.c).abs().sqrt()
+    }
+
     pub fn apply(&self, px: f32, py: f32) -> (f32, f32) {
         (self.a * px + self.b * py + self.x, self.c * px + self.d * py + self.y)
     }

@@ -4,7 +4,9 @@
 //! bones of the chain then update as usual, after the constraint.
 
 use crate::{child_world, Affine};
-use gelenk_ik::{aim, ccd, fabrik, local_rotation, mix_angle, two_bone, Bend, Ccd, Joint, TwoBone};
+use gelenk_ik::{
+    aim, ccd, fabrik, length_factor, local_rotation, mix_angle, soften_target, two_bone, Bend, Ccd, Joint, TwoBone,
+};
 use gelenk_model::{Bone, IkBend, IkConstraint, IkKind, IkValue, Transform};
 
 /// The longest CCD chain (the document validation's limit).
@@ -33,6 +35,14 @@ fn point(m: &Affine, x: f32, y: f32) -> [f32; 2] {
 fn turn(local: &mut Transform, parent: &Affine, world_angle: f32, mix: f32) {
     let solved = local_rotation([parent.a, parent.b, parent.c, parent.d], world_angle) - local.shear_x;
     local.rotation = mix_angle(local.rotation, solved, mix);
+}
+
+/// Scales a bone's length by `factor`, and with `uniform` its width too.
+fn stretch(local: &mut Transform, factor: f32, uniform: bool) {
+    local.scale_x *= factor;
+    if uniform {
+        local.scale_y *= factor;
+    }
 }
 
 /// Solves `constraint` towards `target` (world) with the animated mix and bend in
@@ -70,8 +80,12 @@ pub fn solve(
             let w = world_of(&parent, first, locals);
             let origin = [w.x, w.y];
             let angle = aim(origin, target, x_angle(&w));
+            let length = bones.get(first).map_or(0.0, |b| b.length);
+            let reach = distance(origin, point(&w, length, 0.0));
+            let factor = length_factor(reach, distance(origin, target), constraint.stretch, constraint.compress, mix);
             if let Some(local) = locals.get_mut(first) {
                 turn(local, &parent, angle, mix);
+                stretch(local, factor, constraint.uniform);
             }
         }
         IkKind::TwoBone => {
@@ -84,10 +98,19 @@ pub fn solve(
             let elbow = [lower_world.x, lower_world.y];
             let lower_length = bones.get(lower_bone).map_or(0.0, |b| b.length);
             let tip = point(&lower_world, lower_length, 0.0);
+            let (upper, lower) = (distance(origin, elbow), distance(elbow, tip));
+            // Spine measures softness in the chain parent's units, scaled by the bones' own
+            // x scales as its runtime does: (upper scale) · (1 + lower scale) / 2.
+            let (upper_scale, lower_scale) = match (locals.get(upper_bone), locals.get(lower_bone)) {
+                (Some(u), Some(l)) => (u.scale_x.abs(), l.scale_x.abs()),
+                _ => (1.0, 1.0),
+            };
+            let softness = state.softness * parent.scale() * upper_scale * (lower_scale + 1.0) * 0.5;
+            let target = soften_target(origin, target, upper + lower, softness);
             let pose = two_bone(&TwoBone {
                 origin,
-                upper: distance(origin, elbow),
-                lower: distance(elbow, tip),
+                upper,
+                lower,
                 target,
                 bend: match state.bend {
                     IkBend::Positive => Bend::Positive,
@@ -103,7 +126,7 @@ pub fn solve(
             let scale = 1.0 + (pose.scale - 1.0) * mix;
             if let Some(local) = locals.get_mut(upper_bone) {
                 turn(local, &parent, pose.upper_angle - upper_offset, mix);
-                local.scale_x *= scale;
+                stretch(local, scale, constraint.uniform);
             }
             let upper_world = world_of(&parent, upper_bone, locals);
             if let Some(local) = locals.get_mut(lower_bone) {

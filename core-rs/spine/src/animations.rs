@@ -4,7 +4,7 @@
 use crate::curves::{build, percent_curve, Channel, Curve, Key, OutKey};
 use crate::json::{err, format_color, index, join, parse_color, At, Res};
 use crate::report::{feature, Report};
-use crate::skeleton::Skeleton;
+use crate::skeleton::{IkSetup, Skeleton};
 use gelenk_model::file::{
     CurveName, FileAnimation, FileAttachmentKey, FileBoneTimelines, FileColorKey, FileCurve, FileDeformKey,
     FileDrawOrderKey, FileEventKey, FileIkKey, FileSlotTimelines, FileTransformKey, FileValueKey, FileVectorKey,
@@ -73,7 +73,7 @@ fn read_animation(name: &str, a: At, skeleton: &Skeleton, report: &mut Report) -
                         }
                         return err(&ipath, format!("no IK constraint named '{ik}'"));
                     }
-                    let setup = skeleton.ik_setup.get(ik).copied().unwrap_or((1.0, true));
+                    let Some(&setup) = skeleton.ik_setup.get(ik) else { continue };
                     anim.ik.insert(ik.to_string(), read_ik(At { value, path: &ipath }, setup, report)?);
                 }
             }
@@ -496,27 +496,34 @@ fn read_transform(keys: At, setup: [f64; 6], report: &mut Report) -> Res<Vec<Fil
         .collect())
 }
 
-fn read_ik(keys: At, setup: (f64, bool), report: &mut Report) -> Res<Vec<FileIkKey>> {
+fn read_ik(keys: At, setup: IkSetup, report: &mut Report) -> Res<Vec<FileIkKey>> {
     let mut chans = channels(keys, &[("mix", 1.0), ("softness", 0.0)], false)?;
-    chans[0].constant = setup.0;
+    chans[0].constant = setup.mix;
+    chans[1].constant = setup.softness;
     let mut bends: Vec<(f64, bool)> = Vec::new();
     for (i, value) in keys.items()?.iter().enumerate() {
         let path = index(keys.path, i);
         let k = At { value, path: &path };
-        if k.num("softness", 0.0)? != 0.0 || k.boolean("compress", false)? || k.boolean("stretch", false)? {
+        // A key sets stretch and compress (absent: off) until the next; ours cannot be keyed.
+        // Two-bone IK ignores compress in Spine as here.
+        let compress_changes = !setup.two_bone && k.boolean("compress", false)? != setup.compress;
+        if k.boolean("stretch", false)? != setup.stretch || compress_changes {
             report.add(feature::IK_KEY_OPTION, &path);
         }
         bends.push((key_time(&k)?, k.boolean("bendPositive", true)?));
     }
     bends.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let out = build(&chans[..1], report, keys.path);
+    // Without softness keys, a key's softness is the constraint's own (left out).
+    let keyed_softness = setup.two_bone && !chans[1].keys.is_empty();
+    let out = build(&chans, report, keys.path);
     Ok(out
         .into_iter()
         .map(|(time, v, curve)| {
-            let bend = bends.iter().rev().find(|b| b.0 <= time + 1e-9).map_or(setup.1, |b| b.1);
+            let bend = bends.iter().rev().find(|b| b.0 <= time + 1e-9).map_or(setup.bend_positive, |b| b.1);
             FileIkKey {
                 time: time as f32,
                 mix: Some(v[0] as f32),
+                softness: keyed_softness.then_some(v[1] as f32),
                 bend: Some(if bend { IkBend::Positive } else { IkBend::Negative }),
                 curve,
             }

@@ -59,11 +59,8 @@ pub mod feature {
     pub const FLAT_BEZIER: &str = "Bézier on a span whose value does not change (made linear)";
     pub const CURVE_CLAMPED: &str = "Bézier handle outside its span's time (clamped)";
     pub const XY_APPROXIMATED: &str = "separate X/Y timelines whose keys differ (merged; curves approximated)";
-    pub const IK_SOFTNESS: &str = "IK softness (dropped)";
-    pub const IK_UNIFORM: &str = "IK uniform stretch (dropped)";
-    pub const IK_ONE_BONE_STRETCH: &str = "one-bone IK stretch/compress (dropped)";
     pub const IK_TOO_MANY_BONES: &str = "IK constraint with more than two bones (dropped)";
-    pub const IK_KEY_OPTION: &str = "IK key softness/compress/stretch change (dropped)";
+    pub const IK_KEY_OPTION: &str = "IK key turning stretch or compress on or off (dropped)";
     pub const SKIN_CONSTRAINTS: &str = "skin-specific bones or constraints (always active here)";
     pub const TOO_MANY_INFLUENCES: &str = "mesh vertex with more than 4 bones (strongest 4 kept)";
     pub const PATH_TIMELINE: &str = "path constraint timeline (dropped)";

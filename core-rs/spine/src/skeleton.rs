@@ -62,6 +62,17 @@ pub(crate) struct MeshInfo {
 }
 
 /// Names and indices the animations resolve against.
+/// What an IK constraint's keys start from and may not change.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct IkSetup {
+    pub mix: f64,
+    pub softness: f64,
+    pub bend_positive: bool,
+    pub stretch: bool,
+    pub compress: bool,
+    pub two_bone: bool,
+}
+
 pub(crate) struct Skeleton {
     pub bones: Vec<String>,
     pub slots: Vec<String>,
@@ -75,7 +86,7 @@ pub(crate) struct Skeleton {
     /// Setup dark colours of the slots (black where a slot has none).
     pub slot_darks: Vec<[f64; 3]>,
     /// IK constraint → setup (mix, bend positive).
-    pub ik_setup: HashMap<String, (f64, bool)>,
+    pub ik_setup: HashMap<String, IkSetup>,
     /// Transform constraint → setup mixes (rotate, x, y, scale x, scale y, shear y).
     pub transform_setup: HashMap<String, [f64; 6]>,
     pub events: Vec<String>,
@@ -163,7 +174,21 @@ pub fn import(json: &str, images: &dyn Fn(&str) -> Option<Vec<u8>>) -> Result<Im
                 [c[0], c[1], c[2]]
             })
             .collect(),
-        ik_setup: file.ik.iter().map(|c| (c.name.clone(), (c.mix as f64, c.bend == IkBend::Positive))).collect(),
+        ik_setup: file
+            .ik
+            .iter()
+            .map(|c| {
+                let setup = IkSetup {
+                    mix: c.mix as f64,
+                    softness: c.softness as f64,
+                    bend_positive: c.bend == IkBend::Positive,
+                    stretch: c.stretch,
+                    compress: c.compress,
+                    two_bone: c.kind == IkKind::TwoBone,
+                };
+                (c.name.clone(), setup)
+            })
+            .collect(),
         transform_setup: file
             .transform
             .iter()
@@ -345,20 +370,12 @@ fn read_ik(root: At, bones: &[String], report: &mut Report) -> Res<Vec<FileIk>> 
                 continue;
             }
         };
-        if c.num("softness", 0.0)? != 0.0 {
-            report.add(feature::IK_SOFTNESS, &path);
-        }
-        let (stretch, compress) = (c.boolean("stretch", false)?, c.boolean("compress", false)?);
-        if c.boolean("uniform", false)? && (stretch || compress) {
-            report.add(feature::IK_UNIFORM, &path);
-        }
-        if kind == IkKind::Aim && (stretch || compress) {
-            report.add(feature::IK_ONE_BONE_STRETCH, &path);
-        }
+        // Spine's two-bone IK has no compress (it ignores the flag), so neither does ours.
+        let two = kind == IkKind::TwoBone;
+        let (stretch, compress) = (c.boolean("stretch", false)?, !two && c.boolean("compress", false)?);
         if c.boolean("skin", false)? {
             report.add(feature::SKIN_CONSTRAINTS, &path);
         }
-        let two = kind == IkKind::TwoBone;
         out.push(FileIk {
             name,
             kind,
@@ -366,8 +383,10 @@ fn read_ik(root: At, bones: &[String], report: &mut Report) -> Res<Vec<FileIk>> 
             target,
             mix: c.f32("mix", 1.0)?,
             bend: if c.boolean("bendPositive", true)? { IkBend::Positive } else { IkBend::Negative },
-            stretch: two && stretch,
-            compress: two && compress,
+            stretch,
+            compress,
+            uniform: c.boolean("uniform", false)?,
+            softness: if two { c.f32("softness", 0.0)? } else { 0.0 },
             iterations: None,
             tolerance: None,
             limits: Vec::new(),

@@ -395,6 +395,96 @@ fn two_bone_ik_leg_matches_spine() {
     }
 }
 
+/// Spine's IK softness: a target within `softness` of full reach is pulled in towards the
+/// chain's origin (`target` relative to it), from Spine's documented formula.
+fn spine_soften(target: [f64; 2], reach: f64, softness: f64) -> [f64; 2] {
+    let distance = target[0].hypot(target[1]);
+    let inside = distance - reach + softness;
+    if inside <= 0.0 {
+        return target;
+    }
+    let p = (inside / (softness * 2.0)).min(1.0) - 1.0;
+    let pull = (inside - softness * (1.0 - p * p)) / distance;
+    [target[0] - pull * target[0], target[1] - pull * target[1]]
+}
+
+#[test]
+fn ik_softness_stretch_and_uniform_match_spine() {
+    // The leg of `two_bone_ik_leg_matches_spine` (hip at (0, 10) turned −90°, reach 9), the
+    // target 8.02 from the hip: inside a softness of 2, keyed from 0 to 2 in "soft".
+    let leg = |ik: Value, target: [f64; 2], animations: Value| {
+        skeleton(json!({
+            "bones": [
+                { "name": "root" },
+                { "name": "hip", "parent": "root", "x": 0, "y": 10, "rotation": -90 },
+                { "name": "thigh", "parent": "hip", "length": 5, "rotation": 10 },
+                { "name": "shin", "parent": "thigh", "x": 5, "length": 4, "rotation": 5 },
+                { "name": "target", "parent": "root", "x": target[0], "y": target[1] },
+                { "name": "eye", "parent": "root", "x": 1, "y": -1, "length": 2, "rotation": 20, "shearX": 12 }
+            ],
+            "ik": [ ik, { "name": "look", "bones": ["eye"], "target": "target", "stretch": true, "uniform": true } ],
+            "animations": animations
+        }))
+    };
+    let hip =
+        spine_world(Some(&spine_world(None, &SETUP, "normal")), &Local { y: 10.0, rotation: -90.0, ..SETUP }, "normal");
+    // The target in the hip's space (a turn by −90°: no scale).
+    let in_hip = |t: [f64; 2]| {
+        let (dx, dy) = (t[0] - hip[4], t[1] - hip[5]);
+        [hip[0] * dx + hip[2] * dy, hip[1] * dx + hip[3] * dy]
+    };
+    let soft = json!({ "soft": { "ik": { "leg": [ { "softness": 0 }, { "time": 1, "softness": 2 } ] } } });
+    let near = [0.5, 2.0];
+    let rig = leg(json!({ "name": "leg", "bones": ["thigh", "shin"], "target": "target", "softness": 2 }), near, soft);
+    let import = run(&rig);
+    assert!(import.report.is_empty(), "{}", import.report);
+    assert_eq!(import.file.ik[0].softness, 2.0);
+    for (animation, time, softness) in [(None, 0.0, 2.0), (Some("soft"), 0.5, 1.0), (Some("soft"), 0.0, 0.0)] {
+        let (doc, instance) = posed(&import, animation, time);
+        let (a1, a2) = spine_two_bone(spine_soften(in_hip(near), 9.0, softness), [0.0, 0.0], 5.0, 4.0, 1.0);
+        let thigh = spine_world(Some(&hip), &Local { rotation: a1, ..SETUP }, "normal");
+        let shin = spine_world(Some(&thigh), &Local { x: 5.0, rotation: a2, ..SETUP }, "normal");
+        let what = format!("softness {softness}");
+        assert_world(&format!("thigh, {what}"), world_of(&doc, &instance, "thigh"), &thigh);
+        assert_world(&format!("shin, {what}"), world_of(&doc, &instance, "shin"), &shin);
+        // One bone, stretch and uniform: both scales grow by the target's distance over
+        // the bone's length (the target in the root's space, from the bone's origin).
+        let (tx, ty) = (near[0] - 1.0, near[1] - -1.0);
+        let s = tx.hypot(ty) / 2.0;
+        let eye = Local {
+            x: 1.0,
+            y: -1.0,
+            rotation: ty.atan2(tx).to_degrees() - 12.0,
+            shear_x: 12.0,
+            scale_x: s,
+            scale_y: s,
+            ..SETUP
+        };
+        assert_world(
+            "one-bone stretch",
+            world_of(&doc, &instance, "eye"),
+            &spine_world(Some(&spine_world(None, &SETUP, "normal")), &eye, "normal"),
+        );
+    }
+    // Out of reach with stretch (and uniform): the thigh's scales grow by distance / reach
+    // and the chain points straight at the target; Spine ignores two-bone compress.
+    let far = [0.5, -2.5];
+    let ik = json!({ "name": "leg", "bones": ["thigh", "shin"], "target": "target", "stretch": true, "uniform": true, "compress": true });
+    let import = run(&leg(ik, far, json!({})));
+    assert!(!import.file.ik[0].compress && import.file.ik[0].stretch && import.file.ik[0].uniform);
+    let (doc, instance) = posed(&import, None, 0.0);
+    let t = in_hip(far);
+    let s = t[0].hypot(t[1]) / 9.0;
+    let thigh = spine_world(
+        Some(&hip),
+        &Local { rotation: t[1].atan2(t[0]).to_degrees(), scale_x: s, scale_y: s, ..SETUP },
+        "normal",
+    );
+    let shin = spine_world(Some(&thigh), &Local { x: 5.0, ..SETUP }, "normal");
+    assert_world("stretched thigh", world_of(&doc, &instance, "thigh"), &thigh);
+    assert_world("stretched shin", world_of(&doc, &instance, "shin"), &shin);
+}
+
 #[test]
 fn report_counts_what_cannot_be_imported() {
     let rig = skeleton(json!({
@@ -428,7 +518,8 @@ fn report_counts_what_cannot_be_imported() {
     // The clipping slot shows nothing in its setup pose, and that is said.
     assert_eq!(r.count(feature::ATTACHMENT_NOT_IMPORTED), 1, "{r}");
     assert_eq!(import.file.slots[1].attachment, None);
-    assert_eq!(r.count(feature::IK_SOFTNESS), 1, "{r}");
+    // Spine's one-bone IK has no softness: nothing is lost, nothing is kept.
+    assert_eq!(import.file.ik[0].softness, 0.0);
     // The transform timeline is imported: mixes keyed, mixY following mixX (default 1).
     let keys = &import.file.animations[0].transform["t1"];
     assert_eq!(
