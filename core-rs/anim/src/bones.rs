@@ -90,12 +90,54 @@ impl Field<2> for Shear {
     }
 }
 
+/// One value of a vector property, keyed as a part of its own.
+macro_rules! part {
+    ($name:ident, $field:ident, $absolute:expr, $mix:ident) => {
+        struct $name;
+        impl Field<1> for $name {
+            const PROPERTY: Property = Property::$name;
+            fn get(t: &Transform) -> [f32; 1] {
+                [t.$field]
+            }
+            fn set(t: &mut Transform, [v]: [f32; 1]) {
+                t.$field = v;
+            }
+            fn absolute(setup: &Transform, [v]: [f32; 1]) -> [f32; 1] {
+                [$absolute(setup.$field, v)]
+            }
+            fn mix(a: f32, b: f32, x: f32) -> f32 {
+                $mix(a, b, x)
+            }
+        }
+    };
+}
+
+part!(TranslateX, x, |s: f32, v: f32| s + v, lerp);
+part!(TranslateY, y, |s: f32, v: f32| s + v, lerp);
+part!(ScaleX, scale_x, |s: f32, v: f32| s * v, lerp);
+part!(ScaleY, scale_y, |s: f32, v: f32| s * v, lerp);
+part!(ShearX, shear_x, |s: f32, v: f32| s + v, lerp_angle);
+part!(ShearY, shear_y, |s: f32, v: f32| s + v, lerp_angle);
+
+/// Calls `$pass::<N, Field>($args)` for every field.
+macro_rules! each_field {
+    ($pass:ident($($arg:expr),*)) => {
+        $pass::<1, Rotate>($($arg),*);
+        $pass::<2, Translate>($($arg),*);
+        $pass::<2, Scale>($($arg),*);
+        $pass::<2, Shear>($($arg),*);
+        $pass::<1, TranslateX>($($arg),*);
+        $pass::<1, TranslateY>($($arg),*);
+        $pass::<1, ScaleX>($($arg),*);
+        $pass::<1, ScaleY>($($arg),*);
+        $pass::<1, ShearX>($($arg),*);
+        $pass::<1, ShearY>($($arg),*);
+    };
+}
+
 /// Sets the keyed fields of the sampled bones to the animation's values.
 pub(crate) fn apply(animation: Sampled<'_>, setup: &[Bone], pose: &mut [Transform]) {
-    apply_field::<1, Rotate>(animation, setup, pose);
-    apply_field::<2, Translate>(animation, setup, pose);
-    apply_field::<2, Scale>(animation, setup, pose);
-    apply_field::<2, Shear>(animation, setup, pose);
+    each_field!(apply_field(animation, setup, pose));
 }
 
 /// A channel's value as `N` components.
@@ -113,35 +155,45 @@ fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, se
 
 /// Crossfades the sampled bones from `from` to `current` by `m` (0: `from`, 1:
 /// `current`), each over the pose below it (what `pose` holds). Both must be sampled
-/// with the same mask.
+/// with the same mask. All of the old animation's values go in before the new one's: a
+/// value may be keyed whole in one and as a part in the other.
 pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, setup: &[Bone], pose: &mut [Transform]) {
-    crossfade_field::<1, Rotate>(from, current, m, setup, pose);
-    crossfade_field::<2, Translate>(from, current, m, setup, pose);
-    crossfade_field::<2, Scale>(from, current, m, setup, pose);
-    crossfade_field::<2, Shear>(from, current, m, setup, pose);
+    each_field!(crossfade_from(from, current, m, setup, pose));
+    each_field!(crossfade_into(current, m, setup, pose));
 }
 
-fn crossfade_field<const N: usize, F: Field<N>>(
+/// The old animation's values; where the new one does not key a value, the mix towards
+/// the pose below is final.
+fn crossfade_from<const N: usize, F: Field<N>>(
     from: Sampled<'_>,
     current: Sampled<'_>,
     m: f32,
     setup: &[Bone],
     pose: &mut [Transform],
 ) {
-    // The old animation's values; where the new one does not key the field, the mix
-    // towards the pose below is final.
     from.1.each(from.0, F::PROPERTY, |i, value| {
         let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) else {
             return;
         };
         let value = F::absolute(&s.setup, first(value));
         let below = F::get(bone);
-        let towards_below: [f32; N] = std::array::from_fn(|k| F::mix(value[k], below[k], m));
-        // A select, not a jump: which fields both animations key follows no pattern.
-        let keyed = current.0.keys_bone(F::PROPERTY, i);
-        F::set(bone, std::array::from_fn(|k| if keyed { value[k] } else { towards_below[k] }));
+        // Selects, not jumps: which values both animations key follows no pattern.
+        F::set(
+            bone,
+            std::array::from_fn(|k| {
+                let towards_below = F::mix(value[k], below[k], m);
+                if current.0.keys_value(F::PROPERTY, k, i) {
+                    value[k]
+                } else {
+                    towards_below
+                }
+            }),
+        );
     });
-    // The new animation's values, mixed with the old one's (or the pose below).
+}
+
+/// The new animation's values, mixed with the old one's (or the pose below).
+fn crossfade_into<const N: usize, F: Field<N>>(current: Sampled<'_>, m: f32, setup: &[Bone], pose: &mut [Transform]) {
     current.1.each(current.0, F::PROPERTY, |i, value| {
         let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) else {
             return;

@@ -443,3 +443,51 @@ fn keyed_transform_mixes_interpolate_crossfade_and_add_like_ik_mixes() {
     let m = pose(&doc, &mut mixer).transform[0];
     assert!((m[0] - (0.2 + 0.5 * (0.2 - 1.0))).abs() < 1e-4, "{m:?}");
 }
+
+/// `whole` keys the body's translation on one curve, `parts` with y on a curve of its own
+/// (so its x and y are channels apart); both key the leg's rotation to a constant, which
+/// reads the crossfade's mix back.
+const PARTS: &str = r#"{
+  "format": "gelenk", "version": 1,
+  "bones": [{"name": "root"}, {"name": "body", "parent": "root", "y": 10}, {"name": "leg", "parent": "root"}],
+  "animations": [
+    {"name": "whole", "duration": 1, "bones": {
+      "leg": {"rotate": [{"time": 0, "value": 0}]},
+      "body": {"translate": [{"time": 0, "x": 0, "y": 0}, {"time": 1, "x": 4, "y": 8}]}}},
+    {"name": "parts", "duration": 1, "bones": {
+      "leg": {"rotate": [{"time": 0, "value": 10}]},
+      "body": {"translate": [{"time": 0, "x": -2, "y": 6, "curve": "stepped", "curveY": [0.2, 0.9, 0.4, 1]}, {"time": 1, "x": 2, "y": -6}]}}}
+  ]
+}"#;
+
+#[test]
+fn values_keyed_apart_sample_on_their_own_curves_and_crossfade_with_whole_ones() {
+    let file: FileDocument = serde_json::from_str(PARTS).unwrap();
+    let doc = Document::from_file(file, &[]).unwrap();
+    let (whole, parts) = (Source::Animation(0), Source::Animation(1));
+    let alone = |source: Source, t: f32| {
+        let mut m = playing(&doc, source, false);
+        m.seek(0, t);
+        pose(&doc, &mut m).bones[1]
+    };
+    // x steps, y eases: at 0.5 x still holds −2 while y is most of the way to −6.
+    let half = alone(parts, 0.5);
+    assert_eq!(half.x, -2.0);
+    assert!(half.y < 10.0 + 6.0 - 0.7 * 12.0 && half.y > 10.0 - 6.0, "y {}", half.y);
+    for (from, to) in [(whole, parts), (parts, whole)] {
+        let mut mixer = playing(&doc, from, false);
+        mixer.seek(0, 0.2);
+        mixer.set(&doc, 0, to, PlayOptions { mix: 0.5, ..PlayOptions::default() });
+        mixer.advance(&doc, 0.2);
+        let now = pose(&doc, &mut mixer);
+        let leg = |s: Source| if s == parts { 10.0 } else { 0.0 };
+        let m = (now.bones[2].rotation - leg(from)) / (leg(to) - leg(from));
+        assert!(m > 0.1 && m < 0.9, "mix {m}");
+        let (a, b) = (alone(from, 0.4), alone(to, 0.2));
+        let body = now.bones[1];
+        for (got, a, b, what) in [(body.x, a.x, b.x, "x"), (body.y, a.y, b.y, "y")] {
+            let want = a + (b - a) * m;
+            assert!((got - want).abs() < 1e-4, "{what} {got}, want {want} ({from:?} → {to:?})");
+        }
+    }
+}

@@ -290,7 +290,7 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
             t.translate = times
                 .iter()
                 .zip(xs.into_iter().zip(ys))
-                .map(|(&time, (x, y))| FileVectorKey { time, x, y, curve: curve(rng) })
+                .map(|(&time, (x, y))| FileVectorKey { time, x, y, curve: curve(rng), curve_y: None })
                 .collect();
         }
         if rng.chance(0.15) {
@@ -299,7 +299,13 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
             t.scale = times
                 .iter()
                 .zip(s)
-                .map(|(&time, s)| FileVectorKey { time, x: 1.0 + s, y: 1.0 - 0.5 * s, curve: curve(rng) })
+                .map(|(&time, s)| FileVectorKey {
+                    time,
+                    x: 1.0 + s,
+                    y: 1.0 - 0.5 * s,
+                    curve: curve(rng),
+                    curve_y: None,
+                })
                 .collect();
         }
         if t != FileBoneTimelines::default() {

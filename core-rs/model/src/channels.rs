@@ -10,7 +10,9 @@ use crate::{Curve, Key, Shape};
 use gelenk_lanes::F4;
 use std::ops::Range;
 
-/// What a channel's values drive on its bone.
+/// What a channel's values drive on its bone. A vector property is keyed whole (both
+/// values on one curve) or, where its values have curves of their own, as its X and Y
+/// parts (the first value used).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Property {
     /// Degrees added to the setup rotation (the second value is unused).
@@ -21,10 +23,50 @@ pub enum Property {
     Scale,
     /// Degrees added to the setup shear.
     Shear,
+    TranslateX,
+    TranslateY,
+    ScaleX,
+    ScaleY,
+    ShearX,
+    ShearY,
 }
 
 impl Property {
-    pub const ALL: [Property; 4] = [Property::Rotate, Property::Translate, Property::Scale, Property::Shear];
+    pub const ALL: [Property; 10] = [
+        Property::Rotate,
+        Property::Translate,
+        Property::Scale,
+        Property::Shear,
+        Property::TranslateX,
+        Property::TranslateY,
+        Property::ScaleX,
+        Property::ScaleY,
+        Property::ShearX,
+        Property::ShearY,
+    ];
+
+    /// A vector property's X and Y parts.
+    pub fn parts(self) -> Option<[Property; 2]> {
+        match self {
+            Property::Translate => Some([Property::TranslateX, Property::TranslateY]),
+            Property::Scale => Some([Property::ScaleX, Property::ScaleY]),
+            Property::Shear => Some([Property::ShearX, Property::ShearY]),
+            _ => None,
+        }
+    }
+
+    /// The property whole and which of its values this one is (0 for a whole property).
+    pub fn whole(self) -> (Property, usize) {
+        match self {
+            Property::TranslateX => (Property::Translate, 0),
+            Property::TranslateY => (Property::Translate, 1),
+            Property::ScaleX => (Property::Scale, 0),
+            Property::ScaleY => (Property::Scale, 1),
+            Property::ShearX => (Property::Shear, 0),
+            Property::ShearY => (Property::Shear, 1),
+            whole => (whole, 0),
+        }
+    }
 }
 
 /// One keyed property of one bone.
@@ -71,7 +113,7 @@ pub fn round(x: f32) -> f32 {
 impl Property {
     /// Whether the values are angles, which interpolate along the shorter arc.
     pub fn is_angle(self) -> bool {
-        matches!(self, Property::Rotate | Property::Shear)
+        matches!(self, Property::Rotate | Property::Shear | Property::ShearX | Property::ShearY)
     }
 }
 
@@ -88,7 +130,7 @@ pub struct BoneChannels {
     /// Ordered by property, then bone.
     pub channels: Vec<Channel>,
     /// Where each property's channels start, in [`Property::ALL`] order, and their end.
-    starts: [usize; 5],
+    starts: [usize; Property::ALL.len() + 1],
     /// Per property, a bit per bone: whether a channel keys it (`words` per property).
     keyed: Vec<u64>,
     words: usize,
@@ -180,7 +222,7 @@ impl BoneChannels {
             self.starts[i + 1] = self.channels.partition_point(|c| c.property <= *p);
         }
         self.words = self.channels.iter().map(|c| c.bone / 64 + 1).max().unwrap_or(0);
-        self.keyed = vec![0; 4 * self.words];
+        self.keyed = vec![0; Property::ALL.len() * self.words];
         for c in &self.channels {
             self.keyed[c.property as usize * self.words + c.bone / 64] |= 1 << (c.bone % 64);
         }
@@ -224,11 +266,6 @@ impl BoneChannels {
         ((time * self.cells_per_second) as usize).min(self.cells.saturating_sub(1))
     }
 
-    /// Channels of each property, in [`Property::ALL`] order, as index ranges.
-    pub fn groups(&self) -> [(Property, Range<usize>); 4] {
-        Property::ALL.map(|p| (p, self.group(p)))
-    }
-
     /// The index range of one property's channels.
     #[inline]
     pub fn group(&self, property: Property) -> Range<usize> {
@@ -241,6 +278,15 @@ impl BoneChannels {
     pub fn keys_bone(&self, property: Property, bone: usize) -> bool {
         let word = self.keyed.get(property as usize * self.words + bone / 64).copied().unwrap_or(0);
         (bone / 64 < self.words) & (word >> (bone % 64) & 1 == 1)
+    }
+
+    /// Whether a channel keys value `k` of `property`'s field on `bone`: the property
+    /// whole, or that value as a part (a part's own value is its `k` 0).
+    #[inline]
+    pub fn keys_value(&self, property: Property, k: usize, bone: usize) -> bool {
+        let (whole, own) = property.whole();
+        let part = whole.parts().map(|p| p[own.max(k)]);
+        self.keys_bone(whole, bone) | part.is_some_and(|p| self.keys_bone(p, bone))
     }
 
     /// The keys of a channel in time order: time, value and the shape of its curve.

@@ -479,8 +479,12 @@ pub struct FileVectorKey {
     pub time: f32,
     pub x: f32,
     pub y: f32,
+    /// The curve to the next key: of both values, or of x alone where `curveY` is given.
     #[serde(default, skip_serializing_if = "is_default")]
     pub curve: FileCurve,
+    /// The curve of y to the next key, where it differs from x's (as Spine keys them).
+    #[serde(default, rename = "curveY", skip_serializing_if = "Option::is_none")]
+    pub curve_y: Option<FileCurve>,
 }
 
 /// Slot keys set absolute values (colours as hex, attachments by name).

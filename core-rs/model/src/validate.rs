@@ -456,7 +456,7 @@ impl<'a> Validator<'a> {
                         vec![[0.0; 2]; len]
                     }
                 };
-                DeformKey { time: k.time, offsets, curve: self.curve(&path, &k.curve) }
+                DeformKey { time: k.time, offsets, curve: self.curve(&path, "curve", &k.curve) }
             })
             .collect();
         sort_by_time(&mut out, |k| k.time);
@@ -556,16 +556,17 @@ impl<'a> Validator<'a> {
         skin
     }
 
-    fn curve(&mut self, path: &str, curve: &FileCurve) -> Curve {
+    /// A key's curve (`path` is the key's; `field` names the curve in it).
+    fn curve(&mut self, path: &str, field: &str, curve: &FileCurve) -> Curve {
         match *curve {
             FileCurve::Linear | FileCurve::Named(CurveName::Linear) => Curve::Linear,
             FileCurve::Named(CurveName::Stepped) => Curve::Stepped,
             FileCurve::Named(CurveName::Smoothstep) => Curve::Smoothstep,
             FileCurve::Bezier([x1, y1, x2, y2]) => {
-                self.finite(format!("{path}.curve"), &[x1, y1, x2, y2]);
+                self.finite(format!("{path}.{field}"), &[x1, y1, x2, y2]);
                 if !(0.0..=1.0).contains(&x1) || !(0.0..=1.0).contains(&x2) {
                     self.problem(
-                        format!("{path}.curve"),
+                        format!("{path}.{field}"),
                         "Bézier x1 and x2 must lie in [0, 1] so that time runs forwards",
                     );
                     return Curve::Linear;
@@ -582,7 +583,7 @@ impl<'a> Validator<'a> {
             self.problem(format!("{path}.time"), format!("{time}; times must be finite and not negative"));
         }
         self.finite(path, values);
-        let curve = self.curve(path, curve);
+        let curve = self.curve(path, "curve", curve);
         Key { time, value, curve }
     }
 
@@ -595,13 +596,47 @@ impl<'a> Validator<'a> {
         sorted(keys)
     }
 
-    fn vector_keys(&mut self, path: &str, keys: &[FileVectorKey]) -> Vec<Key<[f32; 2]>> {
-        let keys = keys
+    /// A vector timeline's channels on `bone`: one for both values, or where some key
+    /// gives y a curve of its own, one per value (`property`'s X and Y parts).
+    fn push_vector_keys(
+        &mut self,
+        channels: &mut BoneChannels,
+        (bone, property): (usize, Property),
+        path: &str,
+        keys: &[FileVectorKey],
+    ) {
+        let keys: Vec<Key<([f32; 2], Curve)>> = keys
             .iter()
             .enumerate()
-            .map(|(i, k)| self.key(&format!("{path}[{i}]"), k.time, &[k.x, k.y], [k.x, k.y], &k.curve))
+            .map(|(i, k)| {
+                let path = format!("{path}[{i}]");
+                let curve_y = k.curve_y.map(|c| self.curve(&path, "curveY", &c));
+                let key = self.key(&path, k.time, &[k.x, k.y], [k.x, k.y], &k.curve);
+                let y = curve_y.unwrap_or(key.curve);
+                Key { time: key.time, value: (key.value, y), curve: key.curve }
+            })
             .collect();
-        sorted(keys)
+        let keys = sorted(keys);
+        let part = |value: fn(&[f32; 2]) -> f32, y: bool| -> Vec<Key<[f32; 2]>> {
+            keys.iter()
+                .map(|k| Key {
+                    time: k.time,
+                    value: [value(&k.value.0), 0.0],
+                    curve: if y { k.value.1 } else { k.curve },
+                })
+                .collect()
+        };
+        match property.parts() {
+            Some([x, y]) if keys.iter().any(|k| k.value.1 != k.curve) => {
+                channels.push(bone, x, &part(|v| v[0], false));
+                channels.push(bone, y, &part(|v| v[1], true));
+            }
+            _ => {
+                let whole: Vec<Key<[f32; 2]>> =
+                    keys.iter().map(|k| Key { time: k.time, value: k.value.0, curve: k.curve }).collect();
+                channels.push(bone, property, &whole);
+            }
+        }
     }
 
     fn color_keys(&mut self, path: &str, keys: &[FileColorKey], with_alpha: bool) -> Vec<Key<[f32; 4]>> {
@@ -645,9 +680,13 @@ impl<'a> Validator<'a> {
                 .map(|k| Key { time: k.time, value: [k.value, 0.0], curve: k.curve })
                 .collect();
             bones.push(bone, Property::Rotate, &rotate);
-            bones.push(bone, Property::Translate, &self.vector_keys(&format!("{path}.translate"), &t.translate));
-            bones.push(bone, Property::Scale, &self.vector_keys(&format!("{path}.scale"), &t.scale));
-            bones.push(bone, Property::Shear, &self.vector_keys(&format!("{path}.shear"), &t.shear));
+            for (property, name, keys) in [
+                (Property::Translate, "translate", &t.translate),
+                (Property::Scale, "scale", &t.scale),
+                (Property::Shear, "shear", &t.shear),
+            ] {
+                self.push_vector_keys(&mut bones, (bone, property), &format!("{path}.{name}"), keys);
+            }
         }
         bones.finish();
         let mut slots = Vec::with_capacity(anim.slots.len());

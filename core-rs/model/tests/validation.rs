@@ -117,6 +117,26 @@ fn bezier_control_points_must_keep_time_running_forwards() {
 }
 
 #[test]
+fn a_curve_of_y_alone_is_checked_and_keys_y_apart() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"arm"}],
+            "animations":[{"name":"a","bones":{"arm":{"scale":[{"time":0,"x":1,"y":1,"curveY":[0.5,0,-1,1]}]}}}]}"#,
+    );
+    assert_eq!(
+        p,
+        ["animations.a.bones.arm.scale[0].curveY: Bézier x1 and x2 must lie in [0, 1] so that time runs forwards"]
+    );
+    let d = load(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"arm"}],
+            "animations":[{"name":"a","bones":{"arm":{"shear":[{"time":0,"x":0,"y":0,"curveY":"stepped"},{"time":1,"x":10,"y":20}]}}}]}"#,
+    )
+    .unwrap();
+    let bones = &d.animations[0].bones;
+    let properties: Vec<Property> = bones.channels.iter().map(|c| c.property).collect();
+    assert_eq!(properties, [Property::ShearX, Property::ShearY]);
+}
+
+#[test]
 fn blend_spaces_are_checked() {
     let p = problems(
         r#"{"format":"gelenk","version":1,"animations":[{"name":"walk"}],

@@ -1,7 +1,7 @@
 //! Spine animations → Gelenk animations: bone, slot, IK, deform, draw order and event
 //! timelines (curves through [`crate::curves`]).
 
-use crate::curves::{build, percent_curve, Channel, Curve, Key, OutKey};
+use crate::curves::{build, build_each, percent_curve, Channel, Curve, Key, OutKey};
 use crate::json::{err, format_color, index, join, parse_color, At, Res};
 use crate::report::{feature, Report};
 use crate::skeleton::{IkSetup, Skeleton};
@@ -222,13 +222,7 @@ fn read_curve(k: At, values: usize) -> Res<Vec<Curve>> {
 }
 
 /// One of a bone's two-value timelines: combined, or from its X and Y timelines.
-fn two_values(
-    b: At,
-    name: &str,
-    default: f64,
-    angle: bool,
-    report: &mut Report,
-) -> Res<Option<(Vec<Channel>, &'static str)>> {
+fn two_values(b: At, name: &str, default: f64, angle: bool, report: &mut Report) -> Res<Option<Vec<Channel>>> {
     let (xk, yk) = (format!("{name}x"), format!("{name}y"));
     let combined = b.get(name)?;
     let (sx, sy) = (b.get(&xk)?, b.get(&yk)?);
@@ -237,10 +231,7 @@ fn two_values(
             report.add(feature::DUPLICATE_TIMELINE, &join(b.path, name));
         }
         let path = join(b.path, name);
-        return Ok(Some((
-            channels(At { value: v, path: &path }, &[("x", default), ("y", default)], angle)?,
-            feature::CURVE_APPROXIMATED,
-        )));
+        return Ok(Some(channels(At { value: v, path: &path }, &[("x", default), ("y", default)], angle)?));
     }
     if sx.is_none() && sy.is_none() {
         return Ok(None);
@@ -254,7 +245,7 @@ fn two_values(
             }
         }
     };
-    Ok(Some((vec![one(sx, &xk)?, one(sy, &yk)?], feature::XY_APPROXIMATED)))
+    Ok(Some(vec![one(sx, &xk)?, one(sy, &yk)?]))
 }
 
 fn build_as(chans: &[Channel], report: &mut Report, path: &str, approx: &'static str) -> Vec<OutKey> {
@@ -291,19 +282,24 @@ fn read_bone(b: At, report: &mut Report) -> Res<FileBoneTimelines> {
     if let Some(v) = b.get("rotate")? {
         let path = join(b.path, "rotate");
         let chans = channels(At { value: v, path: &path }, &[("value", 0.0)], true)?;
-        t.rotate = build_as(&chans, report, &path, feature::CURVE_APPROXIMATED)
+        t.rotate = build(&chans, report, &path)
             .into_iter()
             .map(|(time, v, curve)| FileValueKey { time: time as f32, value: v[0] as f32, curve })
             .collect();
     }
-    let vector = |out: Vec<OutKey>| -> Vec<FileVectorKey> {
-        out.into_iter()
-            .map(|(time, v, curve)| FileVectorKey { time: time as f32, x: v[0] as f32, y: v[1] as f32, curve })
-            .collect()
-    };
     for (name, default, angle) in [("translate", 0.0, false), ("scale", 1.0, false), ("shear", 0.0, true)] {
-        if let Some((chans, approx)) = two_values(b, name, default, angle, report)? {
-            let keys = vector(build_as(&chans, report, &join(b.path, name), approx));
+        if let Some(chans) = two_values(b, name, default, angle, report)? {
+            // x and y each keep their own curve (y's written only where it differs).
+            let keys = build_each(&chans, report, &join(b.path, name))
+                .into_iter()
+                .map(|(time, v, curves)| FileVectorKey {
+                    time: time as f32,
+                    x: v[0] as f32,
+                    y: v[1] as f32,
+                    curve: curves[0],
+                    curve_y: (curves[1] != curves[0]).then_some(curves[1]),
+                })
+                .collect();
             match name {
                 "translate" => t.translate = keys,
                 "scale" => t.scale = keys,
@@ -442,7 +438,7 @@ fn read_slot(s: At, slot: &str, skeleton: &Skeleton, report: &mut Report) -> Res
             }
             None => chans.push(Channel { keys: Vec::new(), angle: false, constant: setup[3] }),
         }
-        t.color = color_keys(build_as(&chans, report, &path, feature::XY_APPROXIMATED));
+        t.color = color_keys(build_as(&chans, report, &path, feature::CHANNELS_MERGED));
     }
     Ok(t)
 }

@@ -1,13 +1,15 @@
-//! Spine's per-value curves → Gelenk's one curve per key.
+//! Spine's per-value curves → Gelenk's curves per key.
 //!
 //! A Spine key's curve runs to the next key: `"stepped"`, linear (absent) or per value a
 //! cubic Bézier `[cx1, cy1, cx2, cy2]` in absolute time and value from (t0, v0) to
-//! (t1, v1). Gelenk's key has one CSS-style Bézier normalised to its span, shared by all
-//! of the key's values. The values of several Spine timelines (translatex + translatey,
-//! rgb + alpha) are first brought to the union of their key times: each value's cubic is
-//! cut exactly at the new times (de Casteljau), so the only loss is where two values that
-//! change over a span need different normalised curves; then the value that changes most
-//! gives the curve and the span is counted in the report.
+//! (t1, v1). Gelenk's key has a CSS-style Bézier normalised to its span: one per value
+//! ([`build_each`], bone vectors) or one shared by all of the key's values ([`build`]). The
+//! values of several Spine timelines (translatex + translatey, rgb + alpha) are first
+//! brought to the union of their key times: each value's cubic is cut exactly at the new
+//! times (de Casteljau). With a curve per value that is exact but for Béziers on flat
+//! spans; with a shared one, where two values that change over a span need different
+//! curves, the value that changes most gives the curve and the span is counted in the
+//! report.
 //!
 //! Gelenk turns rotations the shorter way between keys, Spine by the keyed difference: a
 //! span turning 180° or more is cut into pieces below that, exactly.
@@ -248,8 +250,50 @@ fn shared_curve(needs: &[Need], report: &mut Report, path: &str) -> FileCurve {
     FileCurve::Bezier([x1.clamp(0.0, 1.0) as f32, y1 as f32, x2.clamp(0.0, 1.0) as f32, y2 as f32])
 }
 
-/// The channels' keys as Gelenk keys at the union of their times (angles cut below 180°).
+/// The channels' keys as Gelenk keys at the union of their times (angles cut below 180°),
+/// one curve per key shared by every channel.
 pub(crate) fn build(channels: &[Channel], report: &mut Report, path: &str) -> Vec<OutKey> {
+    build_with(channels, report, path, |needs, report| shared_curve(needs, report, path))
+}
+
+/// As [`build`], but with a curve per channel at every key (exact but for flat Béziers):
+/// a channel whose value does not change over a span takes the first changing one's curve.
+pub(crate) fn build_each(
+    channels: &[Channel],
+    report: &mut Report,
+    path: &str,
+) -> Vec<(f64, Vec<f64>, Vec<FileCurve>)> {
+    let mut out = Vec::new();
+    let keys = build_with(channels, report, path, |needs, report| {
+        let own: Vec<Option<FileCurve>> = needs
+            .iter()
+            .map(|n| match n {
+                Need::Any => None,
+                n => Some(shared_curve(std::slice::from_ref(n), report, path)),
+            })
+            .collect();
+        let fallback = own.iter().flatten().next().copied().unwrap_or(FileCurve::Linear);
+        out.push(own.iter().map(|c| c.unwrap_or(fallback)).collect::<Vec<_>>());
+        fallback
+    });
+    // The last key has no span: its curves are linear.
+    keys.into_iter()
+        .enumerate()
+        .map(|(i, (time, values, _))| {
+            let curves = out.get(i).cloned().unwrap_or_else(|| vec![FileCurve::Linear; channels.len()]);
+            (time, values, curves)
+        })
+        .collect()
+}
+
+/// The union of the channels' key times with long turns cut, and per time the values and
+/// the curve that `curve` makes of each channel's need over the span to the next time.
+fn build_with(
+    channels: &[Channel],
+    report: &mut Report,
+    path: &str,
+    mut curve: impl FnMut(&[Need], &mut Report) -> FileCurve,
+) -> Vec<OutKey> {
     let mut times: Vec<f64> = channels.iter().flat_map(|c| c.keys.iter().map(|k| k.time)).collect();
     times.sort_by(f64::total_cmp);
     times.dedup_by(|a, b| (*a - *b).abs() <= 1e-9);
@@ -299,7 +343,7 @@ pub(crate) fn build(channels: &[Channel], report: &mut Report, path: &str) -> Ve
         let curve = match times.get(i + 1) {
             Some(&next) => {
                 let needs: Vec<Need> = channels.iter().map(|c| need(&c.piece(t, next), c.value(next))).collect();
-                shared_curve(&needs, report, path)
+                curve(&needs, report)
             }
             None => FileCurve::Linear,
         };

@@ -526,9 +526,9 @@ fn report_counts_what_cannot_be_imported() {
         keys.iter().map(|k| (k.time, k.mix_rotate, k.mix_y)).collect::<Vec<_>>(),
         [(0.0, Some(0.5), Some(1.0)), (2.0, Some(1.0), Some(1.0))]
     );
-    assert_eq!(r.count(feature::CURVE_APPROXIMATED), 1, "{r}");
-    // shearx is linear, sheary a Bézier on its second span: their merge needs two curves there.
-    assert_eq!(r.count(feature::XY_APPROXIMATED), 1, "{r}");
+    // x and y with curves of their own keep them: nothing approximated.
+    assert_eq!(r.count(feature::CURVE_APPROXIMATED), 0, "{r}");
+    assert_eq!(r.count(feature::CHANNELS_MERGED), 0, "{r}");
     // The transform timeline's key at 2 s sets the animation's length.
     assert_eq!(import.file.animations[0].duration, Some(2.0));
     let text = r.to_string();
@@ -691,6 +691,47 @@ fn separate_xy_timelines_merge_exactly_at_the_union_of_their_times() {
         let scale = if t >= 1.0 { 3.0 } else { bezier(0.0, 1.0, sx, 1.0, 3.0, t) };
         // Spine multiplies the setup scale by the keyed one.
         let local = Local { x: 4.0 * t, y, scale_x: 2.0 * scale, ..SETUP };
+        assert_world(
+            &format!("b at {t}"),
+            world_of(&doc, &instance, "b"),
+            &spine_world(Some(&spine_world(None, &SETUP, "normal")), &local, "normal"),
+        );
+    }
+}
+
+#[test]
+fn x_and_y_with_curves_of_their_own_pose_exactly_as_spine() {
+    // A combined translate whose x and y have different Béziers, and separate shear X/Y
+    // timelines with different keys: linear x, y a Bézier on its second span.
+    let (hx, hy) = ([0.3, 5.0, 0.6, 10.0], [0.1, 0.0, 0.9, 10.0]);
+    let shy = [0.6, 6.0, 0.9, 8.0];
+    let rig = skeleton(json!({
+        "bones": [ { "name": "root" }, { "name": "b", "parent": "root", "x": 1 } ],
+        "animations": { "go": { "bones": { "b": {
+            "translate": [ { "curve": [hx[0], hx[1], hx[2], hx[3], hy[0], hy[1], hy[2], hy[3]] }, { "time": 1, "x": 10, "y": 10 } ],
+            "shearx": [ { "value": 0 }, { "time": 1, "value": 5 } ],
+            "sheary": [ { "value": 0 }, { "time": 0.5, "value": 5, "curve": shy }, { "time": 1, "value": 8 } ]
+        } } } }
+    }));
+    let import = run(&rig);
+    assert!(import.report.is_empty(), "{}", import.report);
+    let keys = &import.file.animations[0].bones["b"];
+    assert!(keys.translate[0].curve_y.is_some() && keys.shear[1].curve_y.is_some(), "{keys:?}");
+    for t in [0.0, 0.1, 0.3, 0.5, 0.62, 0.75, 0.9, 1.0] {
+        let (doc, instance) = posed(&import, Some("go"), t as f32);
+        let (x, y) = if t >= 1.0 {
+            (10.0, 10.0)
+        } else {
+            (bezier(0.0, 0.0, hx, 1.0, 10.0, t), bezier(0.0, 0.0, hy, 1.0, 10.0, t))
+        };
+        let shear_y = if t <= 0.5 {
+            10.0 * t
+        } else if t >= 1.0 {
+            8.0
+        } else {
+            bezier(0.5, 5.0, shy, 1.0, 8.0, t)
+        };
+        let local = Local { x: 1.0 + x, y, shear_x: 5.0 * t, shear_y, ..SETUP };
         assert_world(
             &format!("b at {t}"),
             world_of(&doc, &instance, "b"),

@@ -18,6 +18,8 @@ export interface XYKey {
   x: number;
   y: number;
   curve?: Curve;
+  /** y's own curve (imported from Spine); the editor keeps it until a curve is set for the key. */
+  curveY?: Curve;
 }
 export type BoneKey = RotateKey | XYKey;
 export type BoneTimelines = { [P in BoneProperty]?: (P extends "rotate" ? RotateKey : XYKey)[] };
@@ -136,7 +138,9 @@ export function setKey(
   const at = keys.findIndex((k) => sameTime(k.time, time));
   if (at >= 0) {
     const old = keys[at] as BoneKey;
-    keys[at] = makeKey(property, old.time, value, old.curve);
+    const key = makeKey(property, old.time, value, old.curve);
+    if ("curveY" in old && "x" in key) key.curveY = old.curveY;
+    keys[at] = key;
   } else {
     keys.push(makeKey(property, time, value, undefined));
     sortKeys(keys);
@@ -220,6 +224,8 @@ export function setCurve(animation: AnimationJson, refs: readonly KeyRef[], curv
     if (!key) continue;
     if (curve === "linear") delete key.curve;
     else key.curve = curve;
+    // One curve for both values from now on.
+    if ("curveY" in key) delete key.curveY;
   }
   return out;
 }
@@ -248,6 +254,7 @@ export interface ClipboardKey {
   property: BoneProperty;
   value: KeyValue;
   curve?: Curve;
+  curveY?: Curve;
   /** Seconds after the earliest copied key (pasted that long after the playhead). */
   offset: number;
 }
@@ -265,6 +272,7 @@ export function copyKeys(animation: AnimationJson, refs: readonly KeyRef[]): Cli
       offset: ref.time - first,
     };
     if (key.curve !== undefined) entry.curve = structuredClone(key.curve);
+    if ("curveY" in key && key.curveY !== undefined) entry.curveY = structuredClone(key.curveY);
     return [entry];
   });
 }
@@ -307,8 +315,11 @@ export function pasteKeys(
       const at = snapTime(time + key.offset, fps);
       const value = mirrored ? mirrorValue(key.property, key.value) : key.value;
       out = setKey(out, bone, key.property, at, value);
-      out = setCurve(out, [{ bone, property: key.property, time: at }], key.curve ?? "linear");
-      written.push({ bone, property: key.property, time: at });
+      const ref = { bone, property: key.property, time: at };
+      out = setCurve(out, [ref], key.curve ?? "linear");
+      const pasted = keyAt(out, ref);
+      if (key.curveY !== undefined && pasted && "x" in pasted) pasted.curveY = key.curveY;
+      written.push(ref);
     }
   return { animation: out, written };
 }
