@@ -86,6 +86,26 @@ fn parameter_at(c: &Cubic, time: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// The first curve parameter inside (0, 1) where the cubic's value turns (its derivative
+/// is 0), if any.
+fn turning_point(c: &Cubic) -> Option<f64> {
+    // The derivative over 3 is (p − 2q + r)u² + 2(q − p)u + p, with p, q, r the value steps
+    // between the control points.
+    let (p, q, r) = (c[1][1] - c[0][1], c[2][1] - c[1][1], c[3][1] - c[2][1]);
+    let (qa, qb, qc) = (p - 2.0 * q + r, 2.0 * (q - p), p);
+    let roots = if qa.abs() < 1e-12 {
+        vec![-qc / qb]
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc < 0.0 {
+            return None;
+        }
+        let sq = disc.sqrt();
+        vec![(-qb - sq) / (2.0 * qa), (-qb + sq) / (2.0 * qa)]
+    };
+    roots.into_iter().filter(|u| u.is_finite() && *u > 1e-6 && *u < 1.0 - 1e-6).min_by(f64::total_cmp)
+}
+
 /// The part of a cubic between times `a` and `b`.
 fn sub_cubic(c: &Cubic, a: f64, b: f64) -> Cubic {
     let ua = parameter_at(c, a);
@@ -336,6 +356,22 @@ fn build_with(
             continue;
         }
         i += 1;
+    }
+    // A Bézier that leaves its value and comes back to it over a piece has no normalised
+    // form: cut it where its value turns, so that every piece changes (exactly).
+    let mut i = 0;
+    while i + 1 < times.len() && times.len() < MAX_KEYS {
+        let (a, b) = (times[i], times[i + 1]);
+        let turn = channels.iter().find_map(|c| match c.piece(a, b) {
+            Piece::Cubic(cubic) if matches!(need(&Piece::Cubic(cubic), cubic[3][1]), Need::Bulge) => {
+                turning_point(&cubic).map(|u| point(&cubic, u)[0])
+            }
+            _ => None,
+        });
+        match turn {
+            Some(t) if t > a + 1e-9 && t < b - 1e-9 => times.insert(i + 1, t),
+            _ => i += 1,
+        }
     }
     let mut out = Vec::with_capacity(times.len());
     for (i, &t) in times.iter().enumerate() {

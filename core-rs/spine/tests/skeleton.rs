@@ -740,6 +740,32 @@ fn x_and_y_with_curves_of_their_own_pose_exactly_as_spine() {
     }
 }
 
+#[test]
+fn a_bezier_that_returns_to_its_value_is_cut_where_it_turns() {
+    // 0° → 0° with handles up at 30°: a bump (one turn) that no normalised curve holds; and a
+    // wave over a flat span (two turns) on translate y.
+    let (bump, wave) = ([0.25, 30.0, 0.75, 30.0], [0.3, 6.0, 0.6, -6.0]);
+    let rig = skeleton(json!({
+        "bones": [ { "name": "root" }, { "name": "b", "parent": "root" } ],
+        "animations": { "go": { "bones": { "b": {
+            "rotate": [ { "value": 0, "curve": bump }, { "time": 1, "value": 0 } ],
+            "translatey": [ { "value": 2, "curve": wave }, { "time": 1, "value": 2 } ]
+        } } } }
+    }));
+    let import = run(&rig);
+    assert!(import.report.is_empty(), "{}", import.report);
+    for t in [0.1, 0.3, 0.5, 0.7, 0.95] {
+        let (doc, instance) = posed(&import, Some("go"), t as f32);
+        let local =
+            Local { rotation: bezier(0.0, 0.0, bump, 1.0, 0.0, t), y: bezier(0.0, 2.0, wave, 1.0, 2.0, t), ..SETUP };
+        assert_world(
+            &format!("b at {t}"),
+            world_of(&doc, &instance, "b"),
+            &spine_world(Some(&spine_world(None, &SETUP, "normal")), &local, "normal"),
+        );
+    }
+}
+
 /// Every value of a rig replaced by each wrong kind of value: the import answers (Ok or an
 /// error), it never panics.
 #[test]
