@@ -1,7 +1,7 @@
 //! The commands that change a document. Each is a plain value, so the wasm facade, tests
 //! and (later) scripting build them the same way.
 
-use crate::ids::{BoneId, IkId, ImageId, SlotId};
+use crate::ids::{BoneId, IkId, ImageId, SlotId, TransformId};
 use gelenk_model::file::{BlendMode, FileAnimation, IkBend, IkKind, Inherit};
 use std::sync::Arc;
 
@@ -121,6 +121,27 @@ pub enum PinEdit {
     Set(Vec<u32>),
 }
 
+/// Transform constraint properties (names as in the file); `None` leaves one as it is.
+/// Offsets are degrees (rotation, shear y), units (x, y) and scale added to the target's;
+/// mixes are 0–1.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TransformProps {
+    pub rotation: Option<f32>,
+    pub x: Option<f32>,
+    pub y: Option<f32>,
+    pub scale_x: Option<f32>,
+    pub scale_y: Option<f32>,
+    pub shear_y: Option<f32>,
+    pub mix_rotate: Option<f32>,
+    pub mix_x: Option<f32>,
+    pub mix_y: Option<f32>,
+    pub mix_scale_x: Option<f32>,
+    pub mix_scale_y: Option<f32>,
+    pub mix_shear_y: Option<f32>,
+    pub local: Option<bool>,
+    pub relative: Option<bool>,
+}
+
 /// What a rename applies to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Named {
@@ -128,6 +149,7 @@ pub enum Named {
     Slot(SlotId),
     Image(ImageId),
     Ik(IkId),
+    Transform(TransformId),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -196,6 +218,21 @@ pub enum Command {
         ik: IkId,
         mix: Option<f32>,
         bend: Option<IkBend>,
+    },
+    /// A transform constraint moving `bones` to `target`: every mix 1, offsets 0, world
+    /// and absolute (Spine's defaults: the bones snap onto the target).
+    AddTransform {
+        name: String,
+        bones: Vec<BoneId>,
+        target: BoneId,
+    },
+    SetTransform {
+        transform: TransformId,
+        props: TransformProps,
+    },
+    /// Deletes a transform constraint and its keys in animations.
+    DeleteTransform {
+        transform: TransformId,
     },
     /// Turns the slot's shown attachment (a region, or a mesh to regenerate) into a mesh
     /// generated from its image's alpha, in the same place. A weighted mesh is weighted
@@ -320,6 +357,9 @@ impl Command {
             Command::MoveSlot { .. } => "Change draw order".into(),
             Command::AddIk { name, .. } => format!("Add IK {name}"),
             Command::SetIk { .. } => "Edit IK".into(),
+            Command::AddTransform { name, .. } => format!("Add transform {name}"),
+            Command::SetTransform { .. } => "Edit transform".into(),
+            Command::DeleteTransform { .. } => "Delete transform".into(),
             Command::MeshFromImage { .. } => "Generate mesh".into(),
             Command::SetMesh { .. } => "Set mesh".into(),
             Command::AutoWeights { .. } => "Auto weights".into(),

@@ -37,6 +37,10 @@ id_type!(
     /// An IK constraint.
     IkId
 );
+id_type!(
+    /// A transform constraint.
+    TransformId
+);
 
 /// Hands out ids; never goes back, even on undo, so redone items keep theirs.
 #[derive(Debug, Clone, Default)]

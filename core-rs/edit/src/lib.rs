@@ -22,17 +22,18 @@ mod vertices;
 pub use animations::parse_animation;
 pub use cloth::ClothView;
 pub use command::{
-    BoneProps, BrushMode, ClothProps, Command, MeshData, MeshParams, Named, PinEdit, Placement, SlotProps, WeightEdit,
+    BoneProps, BrushMode, ClothProps, Command, MeshData, MeshParams, Named, PinEdit, Placement, SlotProps,
+    TransformProps, WeightEdit,
 };
 pub use error::EditError;
 pub use history::MAX_STEPS;
-pub use ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
+pub use ids::{AttachmentId, BoneId, IkId, ImageId, SlotId, TransformId};
 pub use mesh::MeshView;
 pub use ops::MAX_NAME;
 pub use skins::SkinView;
 pub use state::{AttachmentRef, Section};
 
-use gelenk_model::file::{FileBone, FileDocument, FileIk, FileSlot};
+use gelenk_model::file::{FileBone, FileDocument, FileIk, FileSlot, FileTransform};
 use gelenk_model::{unpack, Document, FORMAT_VERSION};
 use history::{Change, History, Patch, Step};
 use state::State;
@@ -305,6 +306,10 @@ impl EditSession {
 
     pub fn iks(&self) -> Vec<(IkId, &FileIk)> {
         self.state.ik_ids.iter().copied().zip(&self.state.file.ik).collect()
+    }
+
+    pub fn transforms(&self) -> Vec<(TransformId, &FileTransform)> {
+        self.state.transform_ids.iter().copied().zip(&self.state.file.transform).collect()
     }
 
     pub fn bone(&self, id: BoneId) -> Result<&FileBone, EditError> {

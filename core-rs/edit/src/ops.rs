@@ -1,9 +1,9 @@
 //! What each command does to the state. A command may fail half-way: the session then
 //! puts back the sections it declared (see [`sections`]), so these need not be atomic.
 
-use crate::command::{BoneProps, Command, Named, Placement, SlotProps};
+use crate::command::{BoneProps, Command, Named, Placement, SlotProps, TransformProps};
 use crate::geometry::{local_from_world, setup_world, to_local_direction, to_local_point};
-use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId};
+use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId, TransformId};
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
 use crate::{animations, cloth, mesh, skins, vertices};
@@ -26,6 +26,8 @@ pub(crate) fn sections(command: &Command) -> &'static [Section] {
         Command::AddSlot { .. } => &[Slots, Skins, Animations],
         Command::SetSlot { .. } | Command::MoveSlot { .. } => &[Slots],
         Command::AddIk { .. } | Command::SetIk { .. } => &[Ik],
+        Command::AddTransform { .. } | Command::SetTransform { .. } => &[Ik],
+        Command::DeleteTransform { .. } => &[Ik, Animations],
         Command::MeshFromImage { .. }
         | Command::SetMesh { .. }
         | Command::AutoWeights { .. }
@@ -78,6 +80,11 @@ pub(crate) fn run(state: &mut State, doc: &Document, command: Command) -> Result
             }
             Ok(None)
         }
+        Command::AddTransform { name, bones, target } => {
+            add_transform(state, name, &bones, target).map(|id| Some(id.0))
+        }
+        Command::SetTransform { transform, props } => set_transform_constraint(state, transform, &props).map(|()| None),
+        Command::DeleteTransform { transform } => delete_transform(state, transform).map(|()| None),
         Command::MeshFromImage { slot, params } => mesh::mesh_from_image(state, doc, slot, &params).map(|()| None),
         Command::SetMesh { slot, mesh } => mesh::set_mesh(state, doc, slot, mesh).map(|()| None),
         Command::AutoWeights { slot, bones } => mesh::auto_weights(state, doc, slot, &bones).map(|()| None),
@@ -272,7 +279,8 @@ fn delete_bone(state: &mut State, doc: &Document, bone: BoneId, with_children: b
     // A transform constraint that reads or moves a deleted bone goes with it (and its keys).
     let uses = |t: &FileTransform| names.contains(&t.target) || t.bones.iter().any(|b| names.contains(b));
     let doomed_transform: BTreeSet<String> = f.transform.iter().filter(|t| uses(t)).map(|t| t.name.clone()).collect();
-    f.transform.retain(|t| !uses(t));
+    let transform_keep: Vec<bool> = f.transform.iter().map(|t| !uses(t)).collect();
+    retain_parallel(&mut f.transform, &mut state.transform_ids, &transform_keep);
     for animation in &mut f.animations {
         animation.bones.retain(|b, _| !names.contains(b));
         animation.slots.retain(|s, _| !doomed_slots.contains(s));
@@ -306,6 +314,7 @@ fn rename(state: &mut State, target: Named, name: String) -> Result<(), EditErro
         Named::Slot(id) => state.slot(id)?,
         Named::Image(id) => state.image(id)?,
         Named::Ik(id) => state.ik(id)?,
+        Named::Transform(id) => state.transform(id)?,
     };
     let f = &mut state.file;
     match target {
@@ -379,6 +388,14 @@ fn rename(state: &mut State, target: Named, name: String) -> Result<(), EditErro
             let old = std::mem::replace(&mut f.ik[i].name, name.clone());
             for animation in &mut f.animations {
                 rekey(&mut animation.ik, &old, &name);
+            }
+        }
+        Named::Transform(_) => {
+            let i = index;
+            check_name("transform constraint", &name, f.transform.iter().map(|t| t.name.as_str()), Some(i))?;
+            let old = std::mem::replace(&mut f.transform[i].name, name.clone());
+            for animation in &mut f.animations {
+                rekey(&mut animation.transform, &old, &name);
             }
         }
     }
@@ -560,4 +577,96 @@ fn add_ik(
     let id = IkId(state.ids.next());
     state.ik_ids.push(id);
     Ok(id)
+}
+
+fn add_transform(state: &mut State, name: String, bones: &[BoneId], target: BoneId) -> Result<TransformId, EditError> {
+    check_name("transform constraint", &name, state.file.transform.iter().map(|t| t.name.as_str()), None)?;
+    if bones.is_empty() {
+        return Err(EditError::Refused("a transform constraint needs at least one bone to constrain".into()));
+    }
+    let mut names: Vec<String> = Vec::with_capacity(bones.len());
+    for &b in bones {
+        if b == target {
+            return Err(EditError::Refused("the target cannot also be a constrained bone".into()));
+        }
+        let n = state.file.bones[state.bone(b)?].name.clone();
+        if names.contains(&n) {
+            return Err(EditError::Refused(format!("bone '{n}' is listed twice")));
+        }
+        names.push(n);
+    }
+    let target = state.file.bones[state.bone(target)?].name.clone();
+    state.file.transform.push(FileTransform {
+        name,
+        bones: names,
+        target,
+        rotation: 0.0,
+        x: 0.0,
+        y: 0.0,
+        scale_x: 0.0,
+        scale_y: 0.0,
+        shear_y: 0.0,
+        mix_rotate: 1.0,
+        mix_x: 1.0,
+        mix_y: 1.0,
+        mix_scale_x: 1.0,
+        mix_scale_y: 1.0,
+        mix_shear_y: 1.0,
+        local: false,
+        relative: false,
+    });
+    let id = TransformId(state.ids.next());
+    state.transform_ids.push(id);
+    Ok(id)
+}
+
+fn set_transform_constraint(state: &mut State, id: TransformId, p: &TransformProps) -> Result<(), EditError> {
+    let i = state.transform(id)?;
+    let t = &mut state.file.transform[i];
+    let offsets = [
+        ("transform rotation offset", p.rotation, &mut t.rotation),
+        ("transform x offset", p.x, &mut t.x),
+        ("transform y offset", p.y, &mut t.y),
+        ("transform scale x offset", p.scale_x, &mut t.scale_x),
+        ("transform scale y offset", p.scale_y, &mut t.scale_y),
+        ("transform shear y offset", p.shear_y, &mut t.shear_y),
+    ];
+    for (what, value, field) in offsets {
+        if let Some(v) = value {
+            *field = finite(what, v)?;
+        }
+    }
+    let mixes = [
+        ("mixRotate", p.mix_rotate, &mut t.mix_rotate),
+        ("mixX", p.mix_x, &mut t.mix_x),
+        ("mixY", p.mix_y, &mut t.mix_y),
+        ("mixScaleX", p.mix_scale_x, &mut t.mix_scale_x),
+        ("mixScaleY", p.mix_scale_y, &mut t.mix_scale_y),
+        ("mixShearY", p.mix_shear_y, &mut t.mix_shear_y),
+    ];
+    for (what, value, field) in mixes {
+        if let Some(v) = value {
+            if !(0.0..=1.0).contains(&v) {
+                return Err(EditError::Refused(format!("{what} must be between 0 and 1, got {v}")));
+            }
+            *field = v;
+        }
+    }
+    if let Some(local) = p.local {
+        t.local = local;
+    }
+    if let Some(relative) = p.relative {
+        t.relative = relative;
+    }
+    Ok(())
+}
+
+fn delete_transform(state: &mut State, id: TransformId) -> Result<(), EditError> {
+    let i = state.transform(id)?;
+    let name = state.file.transform.remove(i).name;
+    state.transform_ids.remove(i);
+    for animation in &mut state.file.animations {
+        animation.transform.remove(&name);
+    }
+    Ok(())
 }

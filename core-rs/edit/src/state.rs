@@ -1,7 +1,7 @@
 //! The edited document: the file form (names, as written to disk), its PNGs, and the ids
 //! that travel alongside each list. Undo works on whole sections of it (see `history.rs`).
 
-use crate::ids::{AttachmentId, BoneId, IdSource, IkId, ImageId, SlotId};
+use crate::ids::{AttachmentId, BoneId, IdSource, IkId, ImageId, SlotId, TransformId};
 use gelenk_model::file::{
     FileAnimation, FileBlendSpace, FileBone, FileCloth, FileDocument, FileEvent, FileIk, FileImage, FileSkin, FileSlot,
     FileTransform,
@@ -22,11 +22,12 @@ pub(crate) struct State {
     pub file: FileDocument,
     /// One PNG per `file.images`, shared with snapshots (no copy per undo step).
     pub pngs: Vec<Arc<[u8]>>,
-    /// Parallel to `file.bones`, `file.slots`, `file.images`, `file.ik`.
+    /// Parallel to `file.bones`, `file.slots`, `file.images`, `file.ik`, `file.transform`.
     pub bone_ids: Vec<BoneId>,
     pub slot_ids: Vec<SlotId>,
     pub image_ids: Vec<ImageId>,
     pub ik_ids: Vec<IkId>,
+    pub transform_ids: Vec<TransformId>,
     pub attachments: Vec<AttachmentRef>,
     pub ids: IdSource,
 }
@@ -52,8 +53,8 @@ pub(crate) enum Snapshot {
     Slots(Vec<FileSlot>, Vec<SlotId>),
     Skins(Vec<FileSkin>, Vec<AttachmentRef>),
     Images(Vec<FileImage>, Vec<Arc<[u8]>>, Vec<ImageId>),
-    /// IK constraints with their ids, and the transform constraints.
-    Ik(Vec<FileIk>, Vec<IkId>, Vec<FileTransform>),
+    /// IK and transform constraints with their ids.
+    Ik(Vec<FileIk>, Vec<IkId>, Vec<FileTransform>, Vec<TransformId>),
     Cloth(Vec<FileCloth>),
     Animations(Vec<FileAnimation>, Vec<FileEvent>, Vec<FileBlendSpace>),
 }
@@ -80,6 +81,7 @@ impl State {
         let slot_ids: Vec<SlotId> = file.slots.iter().map(|_| SlotId(ids.next())).collect();
         let image_ids = file.images.iter().map(|_| ImageId(ids.next())).collect();
         let ik_ids = file.ik.iter().map(|_| IkId(ids.next())).collect();
+        let transform_ids = file.transform.iter().map(|_| TransformId(ids.next())).collect();
         let mut attachments = Vec::new();
         for skin in &file.skins {
             for (slot_name, entries) in &skin.attachments {
@@ -94,7 +96,7 @@ impl State {
                 }
             }
         }
-        Self { file, pngs, bone_ids, slot_ids, image_ids, ik_ids, attachments, ids }
+        Self { file, pngs, bone_ids, slot_ids, image_ids, ik_ids, transform_ids, attachments, ids }
     }
 
     pub fn snapshot(&self, section: Section) -> Snapshot {
@@ -104,7 +106,9 @@ impl State {
             Section::Slots => Snapshot::Slots(f.slots.clone(), self.slot_ids.clone()),
             Section::Skins => Snapshot::Skins(f.skins.clone(), self.attachments.clone()),
             Section::Images => Snapshot::Images(f.images.clone(), self.pngs.clone(), self.image_ids.clone()),
-            Section::Ik => Snapshot::Ik(f.ik.clone(), self.ik_ids.clone(), f.transform.clone()),
+            Section::Ik => {
+                Snapshot::Ik(f.ik.clone(), self.ik_ids.clone(), f.transform.clone(), self.transform_ids.clone())
+            }
             Section::Cloth => Snapshot::Cloth(f.cloth.clone()),
             Section::Animations => Snapshot::Animations(f.animations.clone(), f.events.clone(), f.blend_spaces.clone()),
         }
@@ -117,7 +121,7 @@ impl State {
             Snapshot::Slots(s, ids) => (f.slots, self.slot_ids) = (s, ids),
             Snapshot::Skins(s, refs) => (f.skins, self.attachments) = (s, refs),
             Snapshot::Images(i, p, ids) => (f.images, self.pngs, self.image_ids) = (i, p, ids),
-            Snapshot::Ik(k, ids, t) => (f.ik, self.ik_ids, f.transform) = (k, ids, t),
+            Snapshot::Ik(k, ids, t, tids) => (f.ik, self.ik_ids, f.transform, self.transform_ids) = (k, ids, t, tids),
             Snapshot::Cloth(c) => f.cloth = c,
             Snapshot::Animations(a, e, b) => (f.animations, f.events, f.blend_spaces) = (a, e, b),
         }
@@ -137,6 +141,13 @@ impl State {
 
     pub fn ik(&self, id: IkId) -> Result<usize, crate::EditError> {
         self.ik_ids.iter().position(|&s| s == id).ok_or(crate::EditError::UnknownId { what: "IK constraint", id: id.0 })
+    }
+
+    pub fn transform(&self, id: TransformId) -> Result<usize, crate::EditError> {
+        self.transform_ids
+            .iter()
+            .position(|&s| s == id)
+            .ok_or(crate::EditError::UnknownId { what: "transform constraint", id: id.0 })
     }
 
     pub fn bone_index_by_name(&self, name: &str) -> Option<usize> {

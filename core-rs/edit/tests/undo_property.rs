@@ -8,7 +8,7 @@ mod common;
 use common::{arm, assert_loads, png};
 use gelenk_edit::{
     BoneId, BoneProps, BrushMode, ClothProps, Command, EditSession, IkId, ImageId, MeshData, MeshParams, Named,
-    PinEdit, Placement, SlotId, SlotProps, WeightEdit,
+    PinEdit, Placement, SlotId, SlotProps, TransformId, TransformProps, WeightEdit,
 };
 use gelenk_model::file::{
     BlendMode, CurveName, FileAnimation, FileBoneTimelines, FileCurve, FileEventKey, FileValueKey, IkBend, IkKind,
@@ -32,6 +32,9 @@ enum Op {
     MoveSlot { slot: u8, index: usize },
     AddIk { name: u8, first: u8, two: bool, target: u8 },
     SetIk { ik: u8, mix: f32, bend: bool },
+    AddTransform { name: u8, bone: u8, two: bool, target: u8 },
+    SetTransform { transform: u8, field: u8, value: f32 },
+    DeleteTransform { transform: u8 },
     Mesh { slot: u8, padding: f32, detail: u8 },
     SetMesh { slot: u8, vertex: f32, weighted: u8 },
     AutoWeights { slot: u8, bones: u8 },
@@ -85,6 +88,15 @@ fn op() -> impl Strategy<Value = Op> {
             target
         }),
         (sel(), 0.0f32..1.5, any::<bool>()).prop_map(|(ik, mix, bend)| Op::SetIk { ik, mix, bend }),
+        (sel(), sel(), any::<bool>(), sel()).prop_map(|(name, bone, two, target)| Op::AddTransform {
+            name,
+            bone,
+            two,
+            target
+        }),
+        (sel(), sel(), prop_oneof![3 => -0.2f32..1.2, 1 => number()])
+            .prop_map(|(transform, field, value)| Op::SetTransform { transform, field, value }),
+        sel().prop_map(|transform| Op::DeleteTransform { transform }),
         (sel(), prop_oneof![4 => 0.0f32..12.0, 1 => Just(f32::NAN), 1 => Just(-1.0f32)], sel())
             .prop_map(|(slot, padding, detail)| Op::Mesh { slot, padding, detail }),
         (sel(), number(), sel()).prop_map(|(slot, vertex, weighted)| Op::SetMesh { slot, vertex, weighted }),
@@ -147,6 +159,7 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
     let slots: Vec<u32> = s.slots().iter().map(|b| b.id.0).collect();
     let images: Vec<u32> = s.images().iter().map(|b| b.0 .0).collect();
     let iks: Vec<u32> = s.iks().iter().map(|b| b.0 .0).collect();
+    let transforms: Vec<u32> = s.transforms().iter().map(|t| t.0 .0).collect();
     let bone = |sel| BoneId(pick(&bones, sel));
     let skins: Vec<String> = s.skins().into_iter().map(|k| k.name).collect();
     let skin = |sel: u8| skins.get(sel as usize % (skins.len() + 1)).cloned().unwrap_or_else(|| "nope".into());
@@ -158,11 +171,12 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
         }
         Op::Delete { bone: b, children } => Command::DeleteBone { bone: bone(b), with_children: children },
         Op::Rename { kind, which, name: n } => {
-            let target = match kind % 4 {
+            let target = match kind % 5 {
                 0 => Named::Bone(bone(which)),
                 1 => Named::Slot(SlotId(pick(&slots, which))),
                 2 => Named::Image(ImageId(pick(&images, which))),
-                _ => Named::Ik(IkId(pick(&iks, which))),
+                3 => Named::Ik(IkId(pick(&iks, which))),
+                _ => Named::Transform(TransformId(pick(&transforms, which))),
             };
             Command::Rename { target, name: name(n) }
         }
@@ -229,6 +243,36 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
             mix: Some(mix),
             bend: Some(if bend { IkBend::Negative } else { IkBend::Positive }),
         },
+        Op::AddTransform { name: n, bone: b, two, target } => {
+            let mut bones = vec![bone(b)];
+            if two {
+                bones.push(bone(b / 7));
+            }
+            Command::AddTransform { name: name(n), bones, target: bone(target) }
+        }
+        Op::SetTransform { transform, field, value } => {
+            let mut props = TransformProps::default();
+            match field % 14 {
+                0 => props.rotation = Some(value * 90.0),
+                1 => props.x = Some(value * 10.0),
+                2 => props.y = Some(value),
+                3 => props.scale_x = Some(value),
+                4 => props.scale_y = Some(value),
+                5 => props.shear_y = Some(value * 30.0),
+                6 => props.mix_rotate = Some(value),
+                7 => props.mix_x = Some(value),
+                8 => props.mix_y = Some(value),
+                9 => props.mix_scale_x = Some(value),
+                10 => props.mix_scale_y = Some(value),
+                11 => props.mix_shear_y = Some(value),
+                12 => props.local = Some(value > 0.5),
+                _ => props.relative = Some(value > 0.5),
+            }
+            Command::SetTransform { transform: TransformId(pick(&transforms, transform)), props }
+        }
+        Op::DeleteTransform { transform } => {
+            Command::DeleteTransform { transform: TransformId(pick(&transforms, transform)) }
+        }
         Op::Mesh { slot, padding, detail } => Command::MeshFromImage {
             slot: SlotId(pick(&slots, slot)),
             params: MeshParams { padding, detail: f32::from(detail % 4), ..MeshParams::default() },

@@ -9,7 +9,7 @@ use crate::{Character, Project};
 use gelenk_edit::names::{name_of, parse};
 use gelenk_edit::{
     BoneId, BoneProps, BrushMode, ChangeSet, ClothProps, Command, EditError, EditSession, IkId, ImageId, MeshData,
-    MeshParams, Named, PinEdit, Placement, SlotId, SlotProps, WeightEdit,
+    MeshParams, Named, PinEdit, Placement, SlotId, SlotProps, TransformId, TransformProps, WeightEdit,
 };
 use gelenk_pose::Instance;
 use js_sys::{Array, Object, Reflect};
@@ -19,7 +19,7 @@ use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TYPES: &str = r#"
-/** What a command changed: the document version after it, the sections, what it created. */
+/** What a command changed: the document version after it, the sections ("ik" holds the IK and transform constraints), what it created. */
 export interface EditorChange {
   version: number;
   sections: ("bones" | "slots" | "skins" | "images" | "ik" | "cloth" | "animations")[];
@@ -56,6 +56,24 @@ export interface EditorIk {
   id: number; name: string; kind: "aim" | "twoBone" | "ccd";
   bones: string[]; target: string; mix: number; bend: "positive" | "negative";
 }
+/** A transform constraint (Spine's): its bones follow the target by the mixes, with offsets. */
+export interface EditorTransform {
+  id: number; name: string;
+  /** The constrained bones' names, in update order. */
+  bones: string[];
+  /** The target bone's name. */
+  target: string;
+  /** Offsets added to the target's values: degrees, units, units, scale, scale, degrees. */
+  rotation: number; x: number; y: number; scaleX: number; scaleY: number; shearY: number;
+  /** How far each part follows the target, 0–1 (0 leaves it alone). */
+  mixRotate: number; mixX: number; mixY: number; mixScaleX: number; mixScaleY: number; mixShearY: number;
+  /** Reads and writes local transforms instead of world ones. */
+  local: boolean;
+  /** Adds the target's transform instead of moving towards it. */
+  relative: boolean;
+}
+/** What `setTransform` changes: any of the offsets, mixes and modes (the rest stay). */
+export type EditorTransformProps = Partial<Omit<EditorTransform, "id" | "name" | "bones" | "target">>;
 /** The mesh a slot shows: its setup-pose world vertices as x, y pairs, UVs, triangles. */
 export interface EditorMesh {
   attachment: string;
@@ -101,6 +119,10 @@ extern "C" {
     pub type EditorImages;
     #[wasm_bindgen(typescript_type = "EditorIk[]")]
     pub type EditorIks;
+    #[wasm_bindgen(typescript_type = "EditorTransform[]")]
+    pub type EditorTransforms;
+    #[wasm_bindgen(typescript_type = "EditorTransformProps")]
+    pub type EditorTransformProps;
     #[wasm_bindgen(typescript_type = "EditorHistory")]
     pub type EditorHistory;
     #[wasm_bindgen(typescript_type = "EditorSkin[]")]
@@ -132,6 +154,54 @@ fn strings<'a>(items: impl Iterator<Item = &'a str>) -> JsValue {
 
 fn opt<T: Into<JsValue>>(value: Option<T>) -> JsValue {
     value.map_or(JsValue::UNDEFINED, Into::into)
+}
+
+/// The fields of an `EditorTransformProps` object; anything else is refused by name.
+const TRANSFORM_FIELDS: &str =
+    "rotation, x, y, scaleX, scaleY, shearY, mixRotate, mixX, mixY, mixScaleX, mixScaleY, mixShearY, local, relative";
+
+/// Reads `setTransform`'s object: numbers and booleans by their camelCase names
+/// (undefined ones left out); an unknown field or a value of the wrong type is an error.
+fn transform_props(value: &JsValue) -> Result<TransformProps, JsError> {
+    if !value.is_object() || Array::is_array(value) {
+        return Err(JsError::new("setTransform takes an object of properties, such as { mixRotate: 0.5 }"));
+    }
+    let mut props = TransformProps::default();
+    let fields: &Object = value.unchecked_ref();
+    for key in Object::keys(fields).iter() {
+        let Some(key) = key.as_string() else { continue };
+        let field = Reflect::get(value, &JsValue::from_str(&key)).unwrap_or(JsValue::UNDEFINED);
+        if field.is_undefined() {
+            continue;
+        }
+        let number = || {
+            // Out of f32's range becomes infinite, which the command refuses by name.
+            field.as_f64().map(|n| n as f32).ok_or_else(|| JsError::new(&format!("transform {key} must be a number")))
+        };
+        let boolean = || field.as_bool().ok_or_else(|| JsError::new(&format!("transform {key} must be true or false")));
+        match key.as_str() {
+            "rotation" => props.rotation = Some(number()?),
+            "x" => props.x = Some(number()?),
+            "y" => props.y = Some(number()?),
+            "scaleX" => props.scale_x = Some(number()?),
+            "scaleY" => props.scale_y = Some(number()?),
+            "shearY" => props.shear_y = Some(number()?),
+            "mixRotate" => props.mix_rotate = Some(number()?),
+            "mixX" => props.mix_x = Some(number()?),
+            "mixY" => props.mix_y = Some(number()?),
+            "mixScaleX" => props.mix_scale_x = Some(number()?),
+            "mixScaleY" => props.mix_scale_y = Some(number()?),
+            "mixShearY" => props.mix_shear_y = Some(number()?),
+            "local" => props.local = Some(boolean()?),
+            "relative" => props.relative = Some(boolean()?),
+            other => {
+                return Err(JsError::new(&format!(
+                    "transform constraints have no property '{other}' (they have {TRANSFORM_FIELDS})"
+                )))
+            }
+        }
+    }
+    Ok(props)
 }
 
 fn change(c: ChangeSet) -> EditorChange {
@@ -442,6 +512,35 @@ impl Editor {
     pub fn set_ik_bend(&mut self, ik: u32, bend: &str) -> Result<EditorChange, JsError> {
         let bend = Some(parse("bend direction", bend).map_err(js_err)?);
         self.run(Command::SetIk { ik: IkId(ik), mix: None, bend })
+    }
+
+    // --- transform constraints ---
+
+    /// A transform constraint moving `bones` to `target` with every mix 1 and no offsets,
+    /// in world, absolute mode (the bones snap onto the target).
+    #[wasm_bindgen(js_name = addTransform)]
+    pub fn add_transform(&mut self, name: String, bones: Vec<u32>, target: u32) -> Result<EditorChange, JsError> {
+        let bones = bones.into_iter().map(BoneId).collect();
+        self.run(Command::AddTransform { name, bones, target: BoneId(target) })
+    }
+
+    /// Sets any of a transform constraint's offsets, mixes (0–1) and modes in one step,
+    /// e.g. `{ mixRotate: 0.5, local: true }`; an unknown field or a bad value changes nothing.
+    #[wasm_bindgen(js_name = setTransform)]
+    pub fn set_transform(&mut self, transform: u32, props: &EditorTransformProps) -> Result<EditorChange, JsError> {
+        let props = transform_props(props)?;
+        self.run(Command::SetTransform { transform: TransformId(transform), props })
+    }
+
+    #[wasm_bindgen(js_name = renameTransform)]
+    pub fn rename_transform(&mut self, transform: u32, name: String) -> Result<EditorChange, JsError> {
+        self.run(Command::Rename { target: Named::Transform(TransformId(transform)), name })
+    }
+
+    /// Deletes a transform constraint and its keys in animations.
+    #[wasm_bindgen(js_name = deleteTransform)]
+    pub fn delete_transform(&mut self, transform: u32) -> Result<EditorChange, JsError> {
+        self.run(Command::DeleteTransform { transform: TransformId(transform) })
     }
 
     // --- meshes and weights ---
@@ -827,6 +926,39 @@ impl Editor {
                     ("target", k.target.as_str().into()),
                     ("mix", f64::from(k.mix).into()),
                     ("bend", name_of(&k.bend).into()),
+                ]))
+            })
+            .collect();
+        list.unchecked_into()
+    }
+
+    /// The transform constraints, in the document's order, with every property.
+    pub fn transforms(&self) -> EditorTransforms {
+        let num = |v: f32| JsValue::from(f64::from(v));
+        let list: Array = self
+            .session
+            .transforms()
+            .iter()
+            .map(|(id, t)| {
+                JsValue::from(object(&[
+                    ("id", id.0.into()),
+                    ("name", t.name.as_str().into()),
+                    ("bones", strings(t.bones.iter().map(String::as_str))),
+                    ("target", t.target.as_str().into()),
+                    ("rotation", num(t.rotation)),
+                    ("x", num(t.x)),
+                    ("y", num(t.y)),
+                    ("scaleX", num(t.scale_x)),
+                    ("scaleY", num(t.scale_y)),
+                    ("shearY", num(t.shear_y)),
+                    ("mixRotate", num(t.mix_rotate)),
+                    ("mixX", num(t.mix_x)),
+                    ("mixY", num(t.mix_y)),
+                    ("mixScaleX", num(t.mix_scale_x)),
+                    ("mixScaleY", num(t.mix_scale_y)),
+                    ("mixShearY", num(t.mix_shear_y)),
+                    ("local", t.local.into()),
+                    ("relative", t.relative.into()),
                 ]))
             })
             .collect();

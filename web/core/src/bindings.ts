@@ -13,6 +13,8 @@ export type {
   EditorIk,
   EditorImage,
   EditorSlot,
+  EditorTransform,
+  EditorTransformProps,
   Gpu,
   Project,
 } from "../dist/wasm/webgpu/gelenk.js";

@@ -3,22 +3,20 @@
 // The convention: select the chain's bones (each the child of the one before; in any
 // order), then Shift-click the target bone last. One chain bone makes an aim IK, two a
 // two-bone IK, three or more a CCD chain. Every change goes through the session, so it is
-// one undo step (a mix scrub too).
+// one undo step (a mix scrub too). The transform constraints' section below it is
+// transform-constraints-panel.ts.
 import type { EditorBone, EditorIk } from "@gelenk/core";
 import { freeName } from "./bone-tool.js";
+import { type ConstraintsStatus, clampMix, constraintList, formatMix, stepField } from "./constraint-list.js";
 import { el, renameField } from "./dom.js";
-import { numberField } from "./number-field.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
+import { createTransformSection } from "./transform-constraints-panel.js";
+
+export type { ConstraintsStatus } from "./constraint-list.js";
 
 type IkKind = EditorIk["kind"];
 type Bend = EditorIk["bend"];
-
-/** Where the panel reports what "Add IK" did or why it did nothing (the status bar). */
-export interface ConstraintsStatus {
-  info(text: string): void;
-  error(text: string): void;
-}
 
 const KIND_LABELS: Record<string, string> = {
   aim: "Aim",
@@ -91,7 +89,7 @@ export function ikFromSelection(
   return { chain, target, kind };
 }
 
-/** Fills `root` (below its title) with the constraint list, the selected one's fields and Add IK. */
+/** Fills `root` (below its title) with the IK list, the selected one's fields and Add IK, then the transform section. */
 export function createConstraintsPanel(
   root: HTMLElement,
   session: EditSession,
@@ -105,12 +103,23 @@ export function createConstraintsPanel(
   );
   root.querySelector(".sidebar-title")?.append(addButton);
   const hint = el("p", { class: "hint", id: "constraints-hint" }, ADD_IK_HINT);
-  const list = el("ul", { class: "constraints", id: "ik-list", role: "listbox", "aria-label": "IK constraints" });
-  const empty = el("p", { class: "hint", id: "constraints-empty" }, "No constraints yet.");
+  const empty = el("p", { class: "hint", id: "constraints-empty" }, "No IK constraints yet.");
 
   let selectedId: number | undefined;
   const iks = (): EditorIk[] => session.editor.iks();
   const selected = (): EditorIk | undefined => iks().find((k) => k.id === selectedId);
+  const list = constraintList({
+    id: "ik-list",
+    label: "IK constraints",
+    icon: "ik-icon",
+    items: iks,
+    detail: (ik) => {
+      const bendText = ik.kind === "twoBone" ? ` · ${ik.bend === "negative" ? "−" : "+"}` : "";
+      return `${kindLabel(ik.kind)} · ${formatMix(ik.mix)}${bendText}`;
+    },
+    title: (ik) => `${ik.name}: ${ik.bones.join(" → ")} reach for ${ik.target}`,
+    choose: (id) => choose(id),
+  });
 
   const nameInput = el("input", {
     type: "text",
@@ -127,29 +136,19 @@ export function createConstraintsPanel(
     () => update(),
   );
 
-  const clampMix = (value: number) => Math.min(1, Math.max(0, value));
-  const mix = numberField({
+  const mix = stepField(session, {
     id: "ik-mix",
     label: "Mix",
     step: 0.01,
     digits: 2,
     title: "Drag to change the mix: 0 keeps the bones’ own pose, 1 is the full solve (Shift ×10, Alt ×0.1)",
-    begin: () => {
+    undoLabel: () => {
       const ik = selected();
-      if (ik) session.begin(`Set mix of ${ik.name}`);
+      return ik && `Set mix of ${ik.name}`;
     },
-    apply: (value) => {
+    set: (value) => {
       const ik = selected();
       if (ik) session.run((e) => e.setIkMix(ik.id, clampMix(value)));
-    },
-    end: (cancelled) => (cancelled ? session.cancel() : session.commit()),
-    commit: (value) => {
-      const ik = selected();
-      if (!ik) return;
-      session.begin(`Set mix of ${ik.name}`);
-      session.run((e) => e.setIkMix(ik.id, clampMix(value)));
-      session.commit();
-      update();
     },
   });
 
@@ -178,47 +177,17 @@ export function createConstraintsPanel(
     el("div", { class: "number-grid" }, mix.element),
     el("div", { class: "field" }, el("label", { class: "field-label", for: bend.id }, "Bend"), bend),
   );
-  root.append(hint, list, empty, body);
+  root.append(hint, list.element, empty, body);
 
   const choose = (id: number | undefined) => {
     selectedId = id;
     update();
   };
 
-  const row = (ik: EditorIk, first: boolean): HTMLElement => {
-    const item = el("li", {
-      class: "constraint",
-      role: "option",
-      tabindex: ik.id === selectedId || (selectedId === undefined && first) ? "0" : "-1",
-      "data-ik-id": String(ik.id),
-      "aria-selected": String(ik.id === selectedId),
-    });
-    // Names are text, never markup.
-    const name = el("span", { class: "constraint-name" });
-    name.textContent = ik.name;
-    const detail = el("span", { class: "constraint-detail" });
-    const bendText = ik.kind === "twoBone" ? ` · ${ik.bend === "negative" ? "−" : "+"}` : "";
-    detail.textContent = `${kindLabel(ik.kind)} · ${formatMix(ik.mix)}${bendText}`;
-    item.append(el("span", { class: "tree-icon ik-icon", "aria-hidden": "true" }), name, detail);
-    item.title = `${ik.name}: ${ik.bones.join(" → ")} reach for ${ik.target}`;
-    item.addEventListener("click", () => choose(ik.id));
-    item.addEventListener("keydown", (event) => {
-      const all = iks();
-      const at = all.findIndex((k) => k.id === ik.id);
-      const to = event.key === "ArrowDown" ? all[at + 1] : event.key === "ArrowUp" ? all[at - 1] : undefined;
-      if (event.key === "Enter" || event.key === " ") choose(ik.id);
-      else if (to) choose(to.id);
-      else return;
-      event.preventDefault();
-      list.querySelector<HTMLElement>(`[data-ik-id="${selectedId}"]`)?.focus();
-    });
-    return item;
-  };
-
   const update = () => {
     const all = iks();
     if (selectedId !== undefined && !all.some((k) => k.id === selectedId)) selectedId = undefined;
-    list.replaceChildren(...all.map((ik, i) => row(ik, i === 0)));
+    list.show(selectedId);
     empty.hidden = all.length > 0;
     const ik = selected();
     body.hidden = !ik;
@@ -262,8 +231,5 @@ export function createConstraintsPanel(
     update();
   });
   update();
-}
-
-function formatMix(mix: number): string {
-  return Number.isInteger(mix) ? String(mix) : mix.toFixed(2).replace(/0+$/, "");
+  createTransformSection(root, session, view, status);
 }
