@@ -24,6 +24,8 @@ interface Ik {
   target: string;
   mix: number;
   bend: string;
+  softness: number;
+  stretch: boolean;
 }
 interface Bone {
   id: number;
@@ -210,6 +212,36 @@ test("add a two-bone IK from the selection and drag its target; undo, bend and m
   await page.locator("#ik-bend").blur();
   await page.keyboard.press("ControlOrMeta+z");
   expect((await rig(page)).iks[0]?.bend).toBe("positive");
+
+  // Spine's options. Softness: within 200 px of full reach the arm slows as it straightens,
+  // so the target (inside that zone) is no longer reached; undo reaches it again.
+  await page.locator("#ik-softness").fill("200");
+  await page.locator("#ik-softness").press("Enter");
+  s = await rig(page);
+  expect(s.iks[0]?.softness).toBe(200);
+  expect(s.history.at(-1)).toBe("Set softness of ik");
+  expect(distance(await boneOnScreen(page, "bone3"), T)).toBeGreaterThan(5);
+  await page.locator("#ik-softness").blur();
+  await page.keyboard.press("ControlOrMeta+z");
+  expect((await rig(page)).iks[0]?.softness).toBe(0);
+  expect(distance(await boneOnScreen(page, "bone3"), T)).toBeLessThan(1.5);
+  // Stretch: a target out of reach (about 300 px from the shoulder; the arm is 230) is
+  // reached by scaling the bones; without it the arm points at the target, short of it.
+  const far: [number, number] = [ox + 140, oy - 90];
+  await canvasDrag(page, [T[0] + 25, T[1] + 25], [far[0] + 25, far[1] + 25]);
+  expect(distance(await boneOnScreen(page, "bone3"), far)).toBeGreaterThan(40);
+  await page.locator("#ik-stretch").check();
+  s = await rig(page);
+  expect(s.iks[0]?.stretch).toBe(true);
+  expect(s.history.at(-1)).toBe("Turn on stretch of ik");
+  expect(distance(await boneOnScreen(page, "bone3"), far)).toBeLessThan(1.5);
+  await shot(page, info, "6b-stretch");
+  await page.locator("#ik-stretch").blur();
+  await page.keyboard.press("ControlOrMeta+z");
+  await page.keyboard.press("ControlOrMeta+z");
+  s = await rig(page);
+  expect(s.iks[0]?.stretch).toBe(false);
+  expect(distance(await boneOnScreen(page, "bone3"), T)).toBeLessThan(1.5);
 
   // Scrub the mix to 0 (one undo step): the arm is back in its FK pose, pixel for pixel.
   const before = (await rig(page)).history.length;

@@ -123,6 +123,16 @@ test("a Spine skeleton with its atlas imports as the project, with its report", 
 
   // The hierarchy: the skeleton's bones, as text.
   expect(await boneNames(page)).toEqual(["root", "torso", "arm"]);
+  // The Assets panel shows the imported images, each as its thumbnail (the torso red, the arm blue).
+  for (const [name, colour] of [
+    ["torso", RED],
+    ["arm", BLUE],
+  ] as const) {
+    const thumb = page.locator(".asset", { hasText: name }).locator(".asset-thumb");
+    await expect(thumb).toHaveAttribute("style", /blob:/);
+    const shot = PNG.sync.read(await thumb.screenshot());
+    expect(blob(shot, colour).count / (shot.width * shot.height), `${name} thumbnail`).toBeGreaterThan(0.1);
+  }
   await expect(page.locator("#project-name")).toHaveText("hero");
 
   // The animation is the document's and plays.
@@ -130,10 +140,8 @@ test("a Spine skeleton with its atlas imports as the project, with its report", 
     animations: { name: string }[];
   };
   expect(doc.animations.map((a) => a.name)).toEqual(["wave"]);
-  // The preview's layer 0 played the demo's animation, gone with it: pick the imported one.
+  // The preview's layer 0 played the demo's animation, gone with it: it plays the imported one.
   const layer0 = page.getByRole("combobox", { name: "Layer 0 plays" });
-  await expect(layer0.locator("option", { hasText: "wave" })).toHaveCount(1);
-  await layer0.selectOption("wave");
   await expect(layer0).toHaveValue("wave");
   const t0 = await page.evaluate(() => window.gelenk?.player.time ?? 0);
   await page.waitForFunction((t) => (window.gelenk?.player.time ?? 0) > t + 0.1, t0);

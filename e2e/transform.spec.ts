@@ -242,7 +242,7 @@ test("add a transform constraint from the selection; mixes, local, relative, ren
   };
   await refused({ mixRotat: 0.5 }, "transform constraints have no property 'mixRotat'");
   await refused({ mixRotate: 2 }, "mixRotate must be between 0 and 1, got 2");
-  await refused({ local: "yes" }, "transform local must be true or false");
+  await refused({ local: "yes" }, "transform constraint local must be true or false");
   // A typed mix is one step; beyond 1 it is clamped to 1.
   const typed = page.locator("#transform-mixX-value");
   await typed.fill("0.25");

@@ -121,6 +121,18 @@ pub enum PinEdit {
     Set(Vec<u32>),
 }
 
+/// IK constraint properties (as in the file); `None` leaves one as it is. Stretch,
+/// compress and uniform apply to aim and two-bone IK, softness to two-bone IK.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct IkProps {
+    pub mix: Option<f32>,
+    pub bend: Option<IkBend>,
+    pub stretch: Option<bool>,
+    pub compress: Option<bool>,
+    pub uniform: Option<bool>,
+    pub softness: Option<f32>,
+}
+
 /// Transform constraint properties (names as in the file); `None` leaves one as it is.
 /// Offsets are degrees (rotation, shear y), units (x, y) and scale added to the target's;
 /// mixes are 0–1.
@@ -216,8 +228,7 @@ pub enum Command {
     },
     SetIk {
         ik: IkId,
-        mix: Option<f32>,
-        bend: Option<IkBend>,
+        props: IkProps,
     },
     /// A transform constraint moving `bones` to `target`: every mix 1, offsets 0, world
     /// and absolute (Spine's defaults: the bones snap onto the target).

@@ -22,7 +22,7 @@ mod vertices;
 pub use animations::parse_animation;
 pub use cloth::ClothView;
 pub use command::{
-    BoneProps, BrushMode, ClothProps, Command, MeshData, MeshParams, Named, PinEdit, Placement, SlotProps,
+    BoneProps, BrushMode, ClothProps, Command, IkProps, MeshData, MeshParams, Named, PinEdit, Placement, SlotProps,
     TransformProps, WeightEdit,
 };
 pub use error::EditError;
@@ -302,6 +302,11 @@ impl EditSession {
 
     pub fn images(&self) -> Vec<(ImageId, &str)> {
         self.state.image_ids.iter().zip(&self.state.file.images).map(|(&id, m)| (id, m.name.as_str())).collect()
+    }
+
+    /// An image's PNG, as it was added (the editor's thumbnails show it).
+    pub fn image_png(&self, id: ImageId) -> Result<&[u8], EditError> {
+        self.state.image(id).map(|i| &self.state.pngs[i][..])
     }
 
     pub fn iks(&self) -> Vec<(IkId, &FileIk)> {

@@ -1,13 +1,15 @@
 //! What each command does to the state. A command may fail half-way: the session then
 //! puts back the sections it declared (see [`sections`]), so these need not be atomic.
 
-use crate::command::{BoneProps, Command, Named, Placement, SlotProps, TransformProps};
+use crate::command::{BoneProps, Command, IkProps, Named, Placement, SlotProps, TransformProps};
 use crate::geometry::{local_from_world, setup_world, to_local_direction, to_local_point};
 use crate::ids::{AttachmentId, BoneId, IkId, ImageId, SlotId, TransformId};
 use crate::state::{AttachmentRef, Section, State};
 use crate::EditError;
 use crate::{animations, cloth, mesh, skins, vertices};
-use gelenk_model::file::{FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot, FileTransform};
+use gelenk_model::file::{
+    FileAttachment, FileBone, FileIk, FileImage, FileRegion, FileSkin, FileSlot, FileTransform, IkKind,
+};
 use gelenk_model::{Document, ImageAsset};
 use gelenk_pose::Affine;
 use std::collections::BTreeSet;
@@ -66,20 +68,7 @@ pub(crate) fn run(state: &mut State, doc: &Document, command: Command) -> Result
         Command::SetSlot { slot, props } => set_slot(state, slot, props).map(|()| None),
         Command::MoveSlot { slot, index } => move_slot(state, slot, index).map(|()| None),
         Command::AddIk { name, kind, bones, target } => add_ik(state, name, kind, &bones, target).map(|id| Some(id.0)),
-        Command::SetIk { ik, mix, bend } => {
-            let i = state.ik(ik)?;
-            if let Some(mix) = mix {
-                finite("IK mix", mix)?;
-                if !(0.0..=1.0).contains(&mix) {
-                    return Err(EditError::Refused(format!("IK mix must be between 0 and 1, got {mix}")));
-                }
-                state.file.ik[i].mix = mix;
-            }
-            if let Some(bend) = bend {
-                state.file.ik[i].bend = bend;
-            }
-            Ok(None)
-        }
+        Command::SetIk { ik, props } => set_ik(state, ik, &props).map(|()| None),
         Command::AddTransform { name, bones, target } => {
             add_transform(state, name, &bones, target).map(|id| Some(id.0))
         }
@@ -577,6 +566,44 @@ fn add_ik(
     let id = IkId(state.ids.next());
     state.ik_ids.push(id);
     Ok(id)
+}
+
+fn set_ik(state: &mut State, id: IkId, p: &IkProps) -> Result<(), EditError> {
+    let i = state.ik(id)?;
+    let ik = &mut state.file.ik[i];
+    if let Some(mix) = p.mix {
+        finite("IK mix", mix)?;
+        if !(0.0..=1.0).contains(&mix) {
+            return Err(EditError::Refused(format!("IK mix must be between 0 and 1, got {mix}")));
+        }
+        ik.mix = mix;
+    }
+    if let Some(bend) = p.bend {
+        ik.bend = bend;
+    }
+    let scales = matches!(ik.kind, IkKind::Aim | IkKind::TwoBone);
+    for (what, value, field) in [
+        ("stretch", p.stretch, &mut ik.stretch),
+        ("compress", p.compress, &mut ik.compress),
+        ("uniform", p.uniform, &mut ik.uniform),
+    ] {
+        if let Some(v) = value {
+            if v && !scales {
+                return Err(EditError::Refused(format!("{what} applies to aim and two-bone IK, not to '{}'", ik.name)));
+            }
+            *field = v;
+        }
+    }
+    if let Some(softness) = p.softness {
+        if !(softness.is_finite() && softness >= 0.0) {
+            return Err(EditError::Refused(format!("IK softness must be a distance of 0 or more, got {softness}")));
+        }
+        if softness > 0.0 && ik.kind != IkKind::TwoBone {
+            return Err(EditError::Refused(format!("softness applies to two-bone IK, not to '{}'", ik.name)));
+        }
+        ik.softness = softness;
+    }
+    Ok(())
 }
 
 fn add_transform(state: &mut State, name: String, bones: &[BoneId], target: BoneId) -> Result<TransformId, EditError> {

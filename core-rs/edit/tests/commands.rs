@@ -3,7 +3,7 @@
 mod common;
 
 use common::{arm, assert_loads, png};
-use gelenk_edit::{BoneProps, Command, EditError, Named, Placement, Section, SlotProps};
+use gelenk_edit::{BoneProps, Command, EditError, IkProps, Named, Placement, Section, SlotProps};
 use gelenk_model::file::{FileAttachment, IkBend, IkKind};
 use std::sync::Arc;
 
@@ -33,7 +33,8 @@ fn adding_a_bone_at_a_world_point_puts_its_origin_there() {
     let id = change.created.expect("an id");
     assert_eq!(s.bones().iter().find(|b| b.id.0 == id).unwrap().parent, Some(fore));
     // Solve IK off: the chain would move the finger with it.
-    s.apply(Command::SetIk { ik: s.iks()[0].0, mix: Some(0.0), bend: None }).unwrap();
+    s.apply(Command::SetIk { ik: s.iks()[0].0, props: IkProps { mix: Some(0.0), bend: None, ..IkProps::default() } })
+        .unwrap();
     let (x, y) = world_position(&s, "finger");
     assert!((x - 100.0).abs() < 1e-3 && (y - 80.0).abs() < 1e-3, "{x}, {y}");
     assert_loads(&s);
@@ -93,7 +94,8 @@ fn renaming_a_slot_updates_skins_keys_and_draw_order() {
 #[test]
 fn reparenting_keeps_the_world_position_and_refuses_cycles() {
     let mut s = arm();
-    s.apply(Command::SetIk { ik: s.iks()[0].0, mix: Some(0.0), bend: None }).unwrap();
+    s.apply(Command::SetIk { ik: s.iks()[0].0, props: IkProps { mix: Some(0.0), bend: None, ..IkProps::default() } })
+        .unwrap();
     let (hand, upper, target) = (s.bone_id("hand").unwrap(), s.bone_id("upper").unwrap(), s.bone_id("target").unwrap());
     let before = world_position(&s, "hand");
     s.apply(Command::Reparent { bone: hand, parent: Some(target) }).unwrap();
@@ -211,9 +213,45 @@ fn ik_constraints_are_added_and_tuned() {
         .created
         .unwrap();
     let ik = gelenk_edit::IkId(id);
-    s.apply(Command::SetIk { ik, mix: Some(0.25), bend: Some(IkBend::Negative) }).unwrap();
+    s.apply(Command::SetIk {
+        ik,
+        props: IkProps { mix: Some(0.25), bend: Some(IkBend::Negative), ..IkProps::default() },
+    })
+    .unwrap();
     assert_eq!(s.iks()[1].1.mix, 0.25);
-    assert!(s.apply(Command::SetIk { ik, mix: Some(1.5), bend: None }).is_err());
+    assert!(s
+        .apply(Command::SetIk { ik, props: IkProps { mix: Some(1.5), bend: None, ..IkProps::default() } })
+        .is_err());
+    // Spine's options: softness, stretch, compress and uniform, one step; undo puts them back.
+    let before = s.to_json();
+    let options = IkProps {
+        softness: Some(2.5),
+        stretch: Some(true),
+        compress: Some(true),
+        uniform: Some(true),
+        ..IkProps::default()
+    };
+    s.apply(Command::SetIk { ik, props: options }).unwrap();
+    let k = s.iks()[1].1.clone();
+    assert_eq!((k.softness, k.stretch, k.compress, k.uniform), (2.5, true, true, true));
+    assert_loads(&s);
+    s.undo().unwrap();
+    assert_eq!(s.to_json(), before);
+    for (bad, says) in [(-1.0, "0 or more"), (f32::NAN, "0 or more")] {
+        let e =
+            s.apply(Command::SetIk { ik, props: IkProps { softness: Some(bad), ..IkProps::default() } }).unwrap_err();
+        assert!(e.to_string().contains(says), "{e}");
+    }
+    // An aim: softness is two-bone's, stretch is fine.
+    let aim = s.apply(Command::AddIk { name: "look".into(), kind: IkKind::Aim, bones: vec![hand], target }).unwrap();
+    let aim = gelenk_edit::IkId(aim.created.unwrap());
+    let e =
+        s.apply(Command::SetIk { ik: aim, props: IkProps { softness: Some(1.0), ..IkProps::default() } }).unwrap_err();
+    assert!(e.to_string().contains("two-bone"), "{e}");
+    s.apply(Command::SetIk { ik: aim, props: IkProps { stretch: Some(true), ..IkProps::default() } }).unwrap();
+    assert_eq!(s.to_json().matches("\"stretch\":true").count(), 1);
+    s.undo().unwrap();
+    s.undo().unwrap();
     // A chain that is not parent → child: validation's message, nothing changed.
     let upper = s.bone_id("upper").unwrap();
     let e = s

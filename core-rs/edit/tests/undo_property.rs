@@ -7,8 +7,8 @@ mod common;
 
 use common::{arm, assert_loads, png};
 use gelenk_edit::{
-    BoneId, BoneProps, BrushMode, ClothProps, Command, EditSession, IkId, ImageId, MeshData, MeshParams, Named,
-    PinEdit, Placement, SlotId, SlotProps, TransformId, TransformProps, WeightEdit,
+    BoneId, BoneProps, BrushMode, ClothProps, Command, EditSession, IkId, IkProps, ImageId, MeshData, MeshParams,
+    Named, PinEdit, Placement, SlotId, SlotProps, TransformId, TransformProps, WeightEdit,
 };
 use gelenk_model::file::{
     BlendMode, CurveName, FileAnimation, FileBoneTimelines, FileCurve, FileEventKey, FileValueKey, IkBend, IkKind,
@@ -31,7 +31,7 @@ enum Op {
     SetSlot { slot: u8, field: u8, value: f32 },
     MoveSlot { slot: u8, index: usize },
     AddIk { name: u8, first: u8, two: bool, target: u8 },
-    SetIk { ik: u8, mix: f32, bend: bool },
+    SetIk { ik: u8, mix: f32, bend: bool, softness: f32, stretch: bool },
     AddTransform { name: u8, bone: u8, two: bool, target: u8 },
     SetTransform { transform: u8, field: u8, value: f32 },
     DeleteTransform { transform: u8 },
@@ -87,7 +87,8 @@ fn op() -> impl Strategy<Value = Op> {
             two,
             target
         }),
-        (sel(), 0.0f32..1.5, any::<bool>()).prop_map(|(ik, mix, bend)| Op::SetIk { ik, mix, bend }),
+        (sel(), 0.0f32..1.5, any::<bool>(), -1.0f32..5.0, any::<bool>())
+            .prop_map(|(ik, mix, bend, softness, stretch)| Op::SetIk { ik, mix, bend, softness, stretch }),
         (sel(), sel(), any::<bool>(), sel()).prop_map(|(name, bone, two, target)| Op::AddTransform {
             name,
             bone,
@@ -238,10 +239,17 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
             let kind = if chain.len() == 2 { IkKind::TwoBone } else { IkKind::Aim };
             Command::AddIk { name: name(n), kind, bones: chain, target: bone(target) }
         }
-        Op::SetIk { ik, mix, bend } => Command::SetIk {
+        // Softness on an aim, or below 0, is refused (and must change nothing).
+        Op::SetIk { ik, mix, bend, softness, stretch } => Command::SetIk {
             ik: IkId(pick(&iks, ik)),
-            mix: Some(mix),
-            bend: Some(if bend { IkBend::Negative } else { IkBend::Positive }),
+            props: IkProps {
+                mix: Some(mix),
+                bend: Some(if bend { IkBend::Negative } else { IkBend::Positive }),
+                softness: Some(softness),
+                stretch: Some(stretch),
+                uniform: Some(stretch),
+                compress: None,
+            },
         },
         Op::AddTransform { name: n, bone: b, two, target } => {
             let mut bones = vec![bone(b)];

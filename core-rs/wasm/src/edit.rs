@@ -8,8 +8,8 @@
 use crate::{Character, Project};
 use gelenk_edit::names::{name_of, parse};
 use gelenk_edit::{
-    BoneId, BoneProps, BrushMode, ChangeSet, ClothProps, Command, EditError, EditSession, IkId, ImageId, MeshData,
-    MeshParams, Named, PinEdit, Placement, SlotId, SlotProps, TransformId, TransformProps, WeightEdit,
+    BoneId, BoneProps, BrushMode, ChangeSet, ClothProps, Command, EditError, EditSession, IkId, IkProps, ImageId,
+    MeshData, MeshParams, Named, PinEdit, Placement, SlotId, SlotProps, TransformId, TransformProps, WeightEdit,
 };
 use gelenk_pose::Instance;
 use js_sys::{Array, Object, Reflect};
@@ -55,7 +55,15 @@ export interface EditorImage { id: number; name: string; }
 export interface EditorIk {
   id: number; name: string; kind: "aim" | "twoBone" | "ccd";
   bones: string[]; target: string; mix: number; bend: "positive" | "negative";
+  /** Aim and two-bone: scale the bones to reach a target out of reach, or too close. */
+  stretch: boolean; compress: boolean;
+  /** Stretch and compress scale the bones' width with their length. */
+  uniform: boolean;
+  /** Two-bone: the distance before full reach over which the chain slows as it straightens. */
+  softness: number;
 }
+/** What `setIkOptions` changes (the rest stay). */
+export type EditorIkOptions = Partial<Pick<EditorIk, "stretch" | "compress" | "uniform" | "softness">>;
 /** A transform constraint (Spine's): its bones follow the target by the mixes, with offsets. */
 export interface EditorTransform {
   id: number; name: string;
@@ -123,6 +131,8 @@ extern "C" {
     pub type EditorTransforms;
     #[wasm_bindgen(typescript_type = "EditorTransformProps")]
     pub type EditorTransformProps;
+    #[wasm_bindgen(typescript_type = "EditorIkOptions")]
+    pub type EditorIkOptions;
     #[wasm_bindgen(typescript_type = "EditorHistory")]
     pub type EditorHistory;
     #[wasm_bindgen(typescript_type = "EditorSkin[]")]
@@ -156,52 +166,93 @@ fn opt<T: Into<JsValue>>(value: Option<T>) -> JsValue {
     value.map_or(JsValue::UNDEFINED, Into::into)
 }
 
-/// The fields of an `EditorTransformProps` object; anything else is refused by name.
-const TRANSFORM_FIELDS: &str =
-    "rotation, x, y, scaleX, scaleY, shearY, mixRotate, mixX, mixY, mixScaleX, mixScaleY, mixShearY, local, relative";
+/// One defined field of a props object, read as the type its setter wants.
+struct PropField<'a> {
+    what: &'a str,
+    key: &'a str,
+    value: JsValue,
+}
 
-/// Reads `setTransform`'s object: numbers and booleans by their camelCase names
-/// (undefined ones left out); an unknown field or a value of the wrong type is an error.
-fn transform_props(value: &JsValue) -> Result<TransformProps, JsError> {
-    if !value.is_object() || Array::is_array(value) {
-        return Err(JsError::new("setTransform takes an object of properties, such as { mixRotate: 0.5 }"));
+impl PropField<'_> {
+    fn number(&self) -> Result<Option<f32>, JsError> {
+        // Out of f32's range becomes infinite, which the commands refuse by name.
+        let n =
+            self.value.as_f64().ok_or_else(|| JsError::new(&format!("{} {} must be a number", self.what, self.key)))?;
+        Ok(Some(n as f32))
     }
-    let mut props = TransformProps::default();
-    let fields: &Object = value.unchecked_ref();
-    for key in Object::keys(fields).iter() {
+
+    fn boolean(&self) -> Result<Option<bool>, JsError> {
+        let b = self.value.as_bool();
+        b.map(Some).ok_or_else(|| JsError::new(&format!("{} {} must be true or false", self.what, self.key)))
+    }
+}
+
+/// Reads an object of optional properties (`{ mixRotate: 0.5 }`): `set` takes each defined
+/// field and answers whether it knows it; an unknown one is refused, naming `fields`.
+fn read_props(
+    value: &JsValue,
+    (method, what, fields): (&str, &str, &str),
+    mut set: impl FnMut(&PropField<'_>) -> Result<bool, JsError>,
+) -> Result<(), JsError> {
+    if !value.is_object() || Array::is_array(value) {
+        return Err(JsError::new(&format!("{method} takes an object of properties ({fields})")));
+    }
+    let object: &Object = value.unchecked_ref();
+    for key in Object::keys(object).iter() {
         let Some(key) = key.as_string() else { continue };
         let field = Reflect::get(value, &JsValue::from_str(&key)).unwrap_or(JsValue::UNDEFINED);
         if field.is_undefined() {
             continue;
         }
-        let number = || {
-            // Out of f32's range becomes infinite, which the command refuses by name.
-            field.as_f64().map(|n| n as f32).ok_or_else(|| JsError::new(&format!("transform {key} must be a number")))
-        };
-        let boolean = || field.as_bool().ok_or_else(|| JsError::new(&format!("transform {key} must be true or false")));
-        match key.as_str() {
-            "rotation" => props.rotation = Some(number()?),
-            "x" => props.x = Some(number()?),
-            "y" => props.y = Some(number()?),
-            "scaleX" => props.scale_x = Some(number()?),
-            "scaleY" => props.scale_y = Some(number()?),
-            "shearY" => props.shear_y = Some(number()?),
-            "mixRotate" => props.mix_rotate = Some(number()?),
-            "mixX" => props.mix_x = Some(number()?),
-            "mixY" => props.mix_y = Some(number()?),
-            "mixScaleX" => props.mix_scale_x = Some(number()?),
-            "mixScaleY" => props.mix_scale_y = Some(number()?),
-            "mixShearY" => props.mix_shear_y = Some(number()?),
-            "local" => props.local = Some(boolean()?),
-            "relative" => props.relative = Some(boolean()?),
-            other => {
-                return Err(JsError::new(&format!(
-                    "transform constraints have no property '{other}' (they have {TRANSFORM_FIELDS})"
-                )))
-            }
+        if !set(&PropField { what, key: &key, value: field })? {
+            return Err(JsError::new(&format!("{what}s have no property '{key}' (they have {fields})")));
         }
     }
-    Ok(props)
+    Ok(())
+}
+
+/// Reads `setTransform`'s object: numbers and booleans by their camelCase names.
+fn transform_props(value: &JsValue) -> Result<TransformProps, JsError> {
+    const FIELDS: &str =
+        "rotation, x, y, scaleX, scaleY, shearY, mixRotate, mixX, mixY, mixScaleX, mixScaleY, mixShearY, local, relative";
+    let mut p = TransformProps::default();
+    read_props(value, ("setTransform", "transform constraint", FIELDS), |f| {
+        match f.key {
+            "rotation" => p.rotation = f.number()?,
+            "x" => p.x = f.number()?,
+            "y" => p.y = f.number()?,
+            "scaleX" => p.scale_x = f.number()?,
+            "scaleY" => p.scale_y = f.number()?,
+            "shearY" => p.shear_y = f.number()?,
+            "mixRotate" => p.mix_rotate = f.number()?,
+            "mixX" => p.mix_x = f.number()?,
+            "mixY" => p.mix_y = f.number()?,
+            "mixScaleX" => p.mix_scale_x = f.number()?,
+            "mixScaleY" => p.mix_scale_y = f.number()?,
+            "mixShearY" => p.mix_shear_y = f.number()?,
+            "local" => p.local = f.boolean()?,
+            "relative" => p.relative = f.boolean()?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    })?;
+    Ok(p)
+}
+
+/// Reads `setIkOptions`'s object.
+fn ik_options(value: &JsValue) -> Result<IkProps, JsError> {
+    let mut p = IkProps::default();
+    read_props(value, ("setIkOptions", "IK constraint", "stretch, compress, uniform, softness"), |f| {
+        match f.key {
+            "stretch" => p.stretch = f.boolean()?,
+            "compress" => p.compress = f.boolean()?,
+            "uniform" => p.uniform = f.boolean()?,
+            "softness" => p.softness = f.number()?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    })?;
+    Ok(p)
 }
 
 fn change(c: ChangeSet) -> EditorChange {
@@ -504,14 +555,22 @@ impl Editor {
 
     #[wasm_bindgen(js_name = setIkMix)]
     pub fn set_ik_mix(&mut self, ik: u32, mix: f32) -> Result<EditorChange, JsError> {
-        self.run(Command::SetIk { ik: IkId(ik), mix: Some(mix), bend: None })
+        self.run(Command::SetIk { ik: IkId(ik), props: IkProps { mix: Some(mix), ..IkProps::default() } })
     }
 
     /// "positive" or "negative".
     #[wasm_bindgen(js_name = setIkBend)]
     pub fn set_ik_bend(&mut self, ik: u32, bend: &str) -> Result<EditorChange, JsError> {
         let bend = Some(parse("bend direction", bend).map_err(js_err)?);
-        self.run(Command::SetIk { ik: IkId(ik), mix: None, bend })
+        self.run(Command::SetIk { ik: IkId(ik), props: IkProps { bend, ..IkProps::default() } })
+    }
+
+    /// Sets Spine's IK options in one step, e.g. `{ softness: 10, stretch: true }`: stretch,
+    /// compress and uniform (aim and two-bone), softness (two-bone, 0 or more units).
+    #[wasm_bindgen(js_name = setIkOptions)]
+    pub fn set_ik_options(&mut self, ik: u32, options: &EditorIkOptions) -> Result<EditorChange, JsError> {
+        let props = ik_options(options)?;
+        self.run(Command::SetIk { ik: IkId(ik), props })
     }
 
     // --- transform constraints ---
@@ -912,6 +971,12 @@ impl Editor {
         list.unchecked_into()
     }
 
+    /// An image's PNG bytes (for a thumbnail).
+    #[wasm_bindgen(js_name = imagePng)]
+    pub fn image_png(&self, image: u32) -> Result<Vec<u8>, JsError> {
+        self.session.image_png(ImageId(image)).map(<[u8]>::to_vec).map_err(js_err)
+    }
+
     pub fn iks(&self) -> EditorIks {
         let list: Array = self
             .session
@@ -926,6 +991,10 @@ impl Editor {
                     ("target", k.target.as_str().into()),
                     ("mix", f64::from(k.mix).into()),
                     ("bend", name_of(&k.bend).into()),
+                    ("stretch", k.stretch.into()),
+                    ("compress", k.compress.into()),
+                    ("uniform", k.uniform.into()),
+                    ("softness", f64::from(k.softness).into()),
                 ]))
             })
             .collect();

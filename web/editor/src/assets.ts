@@ -73,8 +73,20 @@ export function createAssets(
     "Attach to bone",
   );
   root.append(input, list, hint, attachButton);
-  /** Thumbnails of the images imported in this session (object URLs, by image id). */
+  /** Thumbnails: object URLs of the images' PNGs, by image id, made when first shown. */
   const thumbs = new Map<number, string>();
+  const thumbOf = (id: number): string | undefined => {
+    let url = thumbs.get(id);
+    if (url === undefined) {
+      try {
+        url = URL.createObjectURL(new Blob([session.editor.imagePng(id).slice()], { type: "image/png" }));
+      } catch {
+        return undefined;
+      }
+      thumbs.set(id, url);
+    }
+    return url;
+  };
   let chosen: number | undefined;
 
   const images = (): EditorImage[] => session.editor.images();
@@ -97,7 +109,7 @@ export function createAssets(
     list.replaceChildren(
       ...all.map((image) => {
         const thumb = el("span", { class: "asset-thumb", "aria-hidden": "true" });
-        const url = thumbs.get(image.id);
+        const url = thumbOf(image.id);
         if (url) thumb.style.backgroundImage = `url("${url}")`;
         const name = el("span", { class: "asset-name" });
         name.textContent = image.name;
@@ -156,20 +168,19 @@ export function createAssets(
     if (await spine?.(all)) return;
     for (const file of all.filter(isPsdFile)) {
       const layers = await importPsd(file, session, status);
-      for (const image of layers) thumbs.set(image.id, URL.createObjectURL(image.png));
       if (layers.length > 0) {
-        chosen = layers.at(-1)?.id;
+        chosen = layers.at(-1);
         build();
       }
     }
     const files = all.filter((file) => !isPsdFile(file));
     if (files.length === 0) return;
-    const read: { name: string; bytes: Uint8Array; file: File }[] = [];
+    const read: { name: string; bytes: Uint8Array }[] = [];
     const refused: string[] = [];
     for (const [i, file] of files.entries()) {
       status.info(`Reading ${i + 1} of ${files.length}: ${file.name}…`);
       const bytes = new Uint8Array(await file.arrayBuffer());
-      if (isPng(bytes)) read.push({ name: file.name, bytes, file });
+      if (isPng(bytes)) read.push({ name: file.name, bytes });
       else refused.push(`“${file.name}” is not a PNG image`);
     }
     let added = 0;
@@ -183,7 +194,6 @@ export function createAssets(
         );
         const change = session.run((e) => e.addImage(name, item.bytes));
         if (change?.created !== undefined) {
-          thumbs.set(change.created, URL.createObjectURL(item.file));
           added++;
           chosen = change.created;
         } else {
@@ -248,6 +258,11 @@ export function createAssets(
   });
 
   session.onChange((change) => {
+    // Another document: its image ids are its own.
+    if (change === "reset") {
+      for (const url of thumbs.values()) URL.revokeObjectURL(url);
+      thumbs.clear();
+    }
     if (change === "reset" || change.sections.includes("images")) build();
   });
   view.onChange(enable);

@@ -1,5 +1,5 @@
-// The Constraints panel: the document's IK constraints (name, type, mix, bend), the
-// selected one's fields, and "Add IK", which makes a constraint from the bone selection.
+// The Constraints panel: the document's IK constraints (name, type, mix, bend, and
+// Spine's stretch, compress, uniform and softness), the selected one's fields, and "Add IK", which makes a constraint from the bone selection.
 // The convention: select the chain's bones (each the child of the one before; in any
 // order), then Shift-click the target bone last. One chain bone makes an aim IK, two a
 // two-bone IK, three or more a CCD chain. Every change goes through the session, so it is
@@ -168,14 +168,51 @@ export function createConstraintsPanel(
     session.commit();
   });
 
+  const softness = stepField(session, {
+    id: "ik-softness",
+    label: "Softness",
+    step: 0.5,
+    digits: 1,
+    title:
+      "Drag to change the softness: within this distance of full reach the chain slows as it straightens, " +
+      "instead of snapping straight (0 is off; Shift ×10, Alt ×0.1)",
+    undoLabel: () => {
+      const ik = selected();
+      return ik && `Set softness of ${ik.name}`;
+    },
+    set: (value) => {
+      const ik = selected();
+      if (ik) session.run((e) => e.setIkOptions(ik.id, { softness: Math.max(0, value) }));
+    },
+  });
+
+  type Option = "stretch" | "compress" | "uniform";
+  const option = (key: Option, label: string, title: string) => {
+    const box = el("input", { type: "checkbox", id: `ik-${key}` });
+    box.addEventListener("change", () => {
+      const ik = selected();
+      if (!ik) return;
+      session.begin(`${box.checked ? "Turn on" : "Turn off"} ${key} of ${ik.name}`);
+      session.run((e) => e.setIkOptions(ik.id, { [key]: box.checked }));
+      session.commit();
+    });
+    return { key, box, row: el("label", { class: "field check", title }, box, label) };
+  };
+  const options = [
+    option("stretch", "Stretch", "Scale the bones up so that the tip reaches a target out of reach"),
+    option("compress", "Compress", "Scale the bones down for a target closer than they reach"),
+    option("uniform", "Uniform", "Stretch and compress scale the bones’ width with their length"),
+  ];
+
   const chainLine = el("p", { class: "hint constraint-chain", id: "ik-chain" });
   const body = el(
     "div",
     { class: "inspector-body constraint-body", id: "ik-fields" },
     el("div", { class: "field" }, el("label", { class: "field-label", for: nameInput.id }, "Name"), nameInput),
     chainLine,
-    el("div", { class: "number-grid" }, mix.element),
+    el("div", { class: "number-grid" }, mix.element, softness.element),
     el("div", { class: "field" }, el("label", { class: "field-label", for: bend.id }, "Bend"), bend),
+    el("div", { class: "field-row ik-options" }, ...options.map((o) => o.row)),
   );
   root.append(hint, list.element, empty, body);
 
@@ -195,7 +232,16 @@ export function createConstraintsPanel(
     chainLine.textContent = ik ? `${kindLabel(ik.kind)}: ${ik.bones.join(" → ")} reach for ${ik.target}` : "";
     mix.show(ik?.mix);
     if (ik) bend.value = ik.bend;
-    bend.disabled = ik?.kind !== "twoBone";
+    const twoBone = ik?.kind === "twoBone";
+    bend.disabled = !twoBone;
+    softness.show(twoBone ? ik?.softness : undefined);
+    softness.element.hidden = !twoBone;
+    // Stretch, compress and uniform scale aim and two-bone chains.
+    const scales = twoBone || ik?.kind === "aim";
+    for (const o of options) {
+      o.box.checked = ik?.[o.key] ?? false;
+      o.box.disabled = !scales;
+    }
   };
 
   addButton.addEventListener("click", () => {

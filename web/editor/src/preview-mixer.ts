@@ -250,19 +250,26 @@ export class PreviewMixer {
 
   /**
    * Plays the layers again from scratch, onto a character whose mixer was reset (after an
-   * edit). What no longer fits the document (a renamed animation or mask bone) is dropped.
+   * edit). What no longer fits the document (a renamed animation or mask bone) is dropped;
+   * layer 0 then plays the document's first animation (another project was opened), so
+   * the preview never stands still unasked.
    */
   reapply(): void {
-    const animations = new Set([...this.project.animationNames(), ...this.project.blendSpaceNames()]);
+    const names = [...this.project.animationNames(), ...this.project.blendSpaceNames()];
+    const animations = new Set(names);
     const bones = new Set(this.project.boneNames());
-    for (const layer of this.list) {
-      if (layer.source !== undefined && !animations.has(layer.source)) layer.source = undefined;
+    let dropped = false;
+    this.list.forEach((layer, i) => {
+      if (layer.source !== undefined && !animations.has(layer.source)) {
+        layer.source = i === 0 ? names[0] : undefined;
+        dropped = true;
+      }
       layer.mask = layer.mask.filter((b) => bones.has(b));
-    }
+    });
     this.playing = [];
     const preset = this.presetShown;
     this.apply();
-    this.presetShown = preset;
+    this.presetShown = dropped ? undefined : preset;
     for (const listener of this.reapplied) listener();
   }
 

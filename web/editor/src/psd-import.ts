@@ -23,12 +23,6 @@ import type { StatusBar } from "./assets.js";
 import { freeName } from "./bone-tool.js";
 import type { EditSession } from "./session.js";
 
-/** An image a PSD import created, with its PNG (for the Assets panel's thumbnail). */
-export interface ImportedImage {
-  id: number;
-  png: Blob;
-}
-
 const PSD_SIGNATURE = "8BPS";
 const MAX_NAME = 200;
 
@@ -214,9 +208,9 @@ function hex2(value: number): string {
 
 /**
  * Imports the visible layers of a PSD as images and slots in one undo step. Reports progress
- * and the result in the status bar; returns the images created (none when it failed).
+ * and the result in the status bar; returns the ids of the images created (none when it failed).
  */
-export async function importPsd(file: File, session: EditSession, status: StatusBar): Promise<ImportedImage[]> {
+export async function importPsd(file: File, session: EditSession, status: StatusBar): Promise<number[]> {
   let read: Awaited<ReturnType<typeof readLayers>>;
   try {
     read = await readLayers(file, status);
@@ -251,7 +245,7 @@ export async function importPsd(file: File, session: EditSession, status: Status
 
   // The whole import is synchronous from here: one transaction, nothing interleaves.
   session.begin(`Import ${file.name}`);
-  const images: ImportedImage[] = [];
+  const images: number[] = [];
   let boneName: string;
   try {
     // The first root bone, where it neither turns nor scales the layout; else a new root.
@@ -273,7 +267,7 @@ export async function importPsd(file: File, session: EditSession, status: Status
         session.editor.images().map((i) => i.name),
       );
       const image = created(must((e) => e.addImage(imageName, layer.png)));
-      images.push({ id: image, png: new Blob([layer.png], { type: "image/png" }) });
+      images.push(image);
       // Document pixels to the bone's space: the document's centre at the origin, y up.
       const { left, top, width, height } = layer.pixels;
       const x = left + width / 2 - psd.width / 2;

@@ -2,7 +2,7 @@
 //! target, a region and a weighted mesh, an animation keying bones, slots, draw order and IK.
 #![allow(dead_code)]
 
-use gelenk_edit::{Command, EditError, EditSession, ImageId, SlotId};
+use gelenk_edit::{Command, EditError, EditSession, IkProps, ImageId, SlotId};
 use gelenk_model::file::FileDocument;
 use gelenk_model::Document;
 use std::sync::Arc;
@@ -69,7 +69,8 @@ pub fn assert_loads(session: &EditSession) {
 /// the tests compare with an instance's pose.
 pub fn arm_without_ik() -> EditSession {
     let mut s = arm();
-    s.apply(Command::SetIk { ik: s.iks()[0].0, mix: Some(0.0), bend: None }).unwrap();
+    s.apply(Command::SetIk { ik: s.iks()[0].0, props: IkProps { mix: Some(0.0), bend: None, ..IkProps::default() } })
+        .unwrap();
     s
 }
 
