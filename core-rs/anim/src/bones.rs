@@ -119,25 +119,27 @@ part!(ScaleY, scale_y, |s: f32, v: f32| s * v, lerp);
 part!(ShearX, shear_x, |s: f32, v: f32| s + v, lerp_angle);
 part!(ShearY, shear_y, |s: f32, v: f32| s + v, lerp_angle);
 
-/// Calls `$pass::<N, Field>($args)` for every field.
+/// Calls `$pass::<N, Field>($args)` for every field, the parts only where `$parts`.
 macro_rules! each_field {
-    ($pass:ident($($arg:expr),*)) => {
+    ($parts:expr, $pass:ident($($arg:expr),*)) => {
         $pass::<1, Rotate>($($arg),*);
         $pass::<2, Translate>($($arg),*);
         $pass::<2, Scale>($($arg),*);
         $pass::<2, Shear>($($arg),*);
-        $pass::<1, TranslateX>($($arg),*);
-        $pass::<1, TranslateY>($($arg),*);
-        $pass::<1, ScaleX>($($arg),*);
-        $pass::<1, ScaleY>($($arg),*);
-        $pass::<1, ShearX>($($arg),*);
-        $pass::<1, ShearY>($($arg),*);
+        if $parts {
+            $pass::<1, TranslateX>($($arg),*);
+            $pass::<1, TranslateY>($($arg),*);
+            $pass::<1, ScaleX>($($arg),*);
+            $pass::<1, ScaleY>($($arg),*);
+            $pass::<1, ShearX>($($arg),*);
+            $pass::<1, ShearY>($($arg),*);
+        }
     };
 }
 
 /// Sets the keyed fields of the sampled bones to the animation's values.
 pub(crate) fn apply(animation: Sampled<'_>, setup: &[Bone], pose: &mut [Transform]) {
-    each_field!(apply_field(animation, setup, pose));
+    each_field!(animation.0.has_parts(), apply_field(animation, setup, pose));
 }
 
 /// A channel's value as `N` components.
@@ -158,8 +160,8 @@ fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, se
 /// with the same mask. All of the old animation's values go in before the new one's: a
 /// value may be keyed whole in one and as a part in the other.
 pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, setup: &[Bone], pose: &mut [Transform]) {
-    each_field!(crossfade_from(from, current, m, setup, pose));
-    each_field!(crossfade_into(current, m, setup, pose));
+    each_field!(from.0.has_parts(), crossfade_from(from, current, m, setup, pose));
+    each_field!(current.0.has_parts(), crossfade_into(current, m, setup, pose));
 }
 
 /// The old animation's values; where the new one does not key a value, the mix towards

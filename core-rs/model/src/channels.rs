@@ -144,6 +144,8 @@ pub struct BoneChannels {
     cells_per_second: f32,
     /// No cell holds two keys of one channel after its grid entry: one step finds any key.
     one_step: bool,
+    /// Whether some channel keys a part of a vector property (most animations key none).
+    parts: bool,
 }
 
 /// A key as sampling reads it, with its segment to the next key.
@@ -218,6 +220,7 @@ impl BoneChannels {
     /// Orders the channels and builds the grid, once every channel is in.
     pub fn finish(&mut self) {
         self.channels.sort_by_key(|c| (c.property, c.bone));
+        self.parts = self.channels.iter().any(|c| c.property.whole().0 != c.property);
         for (i, p) in Property::ALL.iter().enumerate() {
             self.starts[i + 1] = self.channels.partition_point(|c| c.property <= *p);
         }
@@ -285,8 +288,14 @@ impl BoneChannels {
     #[inline]
     pub fn keys_value(&self, property: Property, k: usize, bone: usize) -> bool {
         let (whole, own) = property.whole();
-        let part = whole.parts().map(|p| p[own.max(k)]);
+        let part = whole.parts().map(|p| p[own.max(k)]).filter(|_| self.parts);
         self.keys_bone(whole, bone) | part.is_some_and(|p| self.keys_bone(p, bone))
+    }
+
+    /// Whether some channel keys a part of a vector property (X or Y alone).
+    #[inline]
+    pub fn has_parts(&self) -> bool {
+        self.parts
     }
 
     /// The keys of a channel in time order: time, value and the shape of its curve.
