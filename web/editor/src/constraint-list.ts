@@ -1,6 +1,8 @@
-// What the IK and transform sections of the Constraints panel share: the list of
-// constraints (a listbox: click or arrows select one, names are text, never markup), a
-// scrubbing number field whose drag or typed value is one undo step, and how a mix reads.
+// What the IK and transform sections of the Constraints panel share: reading a bone
+// selection as the bones to constrain and their target, the list of constraints (a
+// listbox: click or arrows select one, names are text, never markup), a scrubbing number
+// field whose drag or typed value is one undo step, and how a mix reads.
+import type { EditorBone } from "@gelenk/core";
 import { el } from "./dom.js";
 import { type NumberField, numberField } from "./number-field.js";
 import type { EditSession } from "./session.js";
@@ -9,6 +11,53 @@ import type { EditSession } from "./session.js";
 export interface ConstraintsStatus {
   info(text: string): void;
   error(text: string): void;
+}
+
+/** How an Add button names itself and what it asks for, in its error messages. */
+export interface AddWording {
+  /** "Add IK" */
+  action: string;
+  /** "the chain and then its target" */
+  needs: string;
+  /** "the chain’s bones" */
+  members: string;
+}
+
+/**
+ * A bone selection (indices into `bones`, in the order they were selected) as the bones to
+ * constrain and their target (selected last), or why it is not one.
+ */
+export function membersAndTarget(
+  bones: readonly EditorBone[],
+  selection: readonly number[],
+  wording: AddWording,
+): { members: EditorBone[]; target: EditorBone } | { error: string } {
+  const picked = selection.flatMap((i) => bones[i] ?? []);
+  const target = picked.at(-1);
+  if (!target || picked.length < 2) {
+    const { action, needs, members } = wording;
+    return {
+      error:
+        picked.length === 1
+          ? `${action} needs ${needs}: select ${members}, then Shift-click the target “${target?.name}” last`
+          : `${action} needs a selection: select ${members}, then Shift-click the target bone last`,
+    };
+  }
+  return { members: picked.slice(0, -1), target };
+}
+
+/** The first of `members` that `target` hangs below (it would chase itself), if any. */
+export function memberAbove(
+  bones: readonly EditorBone[],
+  target: EditorBone,
+  members: readonly EditorBone[],
+): EditorBone | undefined {
+  const ids = new Set(members.map((b) => b.id));
+  const byId = new Map(bones.map((b) => [b.id, b]));
+  for (let up = target.parent; up !== undefined; up = byId.get(up)?.parent) {
+    if (ids.has(up)) return byId.get(up);
+  }
+  return undefined;
 }
 
 /** What every constraint in a list has. */

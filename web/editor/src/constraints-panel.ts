@@ -7,7 +7,15 @@
 // transform-constraints-panel.ts.
 import type { EditorBone, EditorIk } from "@gelenk/core";
 import { freeName } from "./bone-tool.js";
-import { type ConstraintsStatus, clampMix, constraintList, formatMix, stepField } from "./constraint-list.js";
+import {
+  type ConstraintsStatus,
+  clampMix,
+  constraintList,
+  formatMix,
+  memberAbove,
+  membersAndTarget,
+  stepField,
+} from "./constraint-list.js";
 import { el, renameField } from "./dom.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
@@ -47,17 +55,13 @@ export function ikFromSelection(
   bones: readonly EditorBone[],
   selection: readonly number[],
 ): IkPlan | { error: string } {
-  const picked = selection.flatMap((i) => bones[i] ?? []);
-  const target = picked.at(-1);
-  if (!target || picked.length < 2) {
-    return {
-      error:
-        picked.length === 1
-          ? `Add IK needs the chain and then its target: select the chain’s bones, then Shift-click the target “${target?.name}” last`
-          : "Add IK needs a selection: select the chain’s bones, then Shift-click the target bone last",
-    };
-  }
-  const members = picked.slice(0, -1);
+  const picked = membersAndTarget(bones, selection, {
+    action: "Add IK",
+    needs: "the chain and then its target",
+    members: "the chain’s bones",
+  });
+  if ("error" in picked) return picked;
+  const { members, target } = picked;
   const ids = new Set(members.map((b) => b.id));
   // The chain's top is the one bone whose parent is not in it; from there each bone has
   // exactly one child in the chain.
@@ -77,13 +81,11 @@ export function ikFromSelection(
     };
   }
   // The target must not move with the chain (the solve would chase its own target).
-  const byId = new Map(bones.map((b) => [b.id, b]));
-  for (let up = target.parent; up !== undefined; up = byId.get(up)?.parent) {
-    if (ids.has(up)) {
-      return {
-        error: `The target “${target.name}” hangs below the chain’s “${byId.get(up)?.name}”: pick a target outside the chain (e.g. a child of the root)`,
-      };
-    }
+  const above = memberAbove(bones, target, members);
+  if (above) {
+    return {
+      error: `The target “${target.name}” hangs below the chain’s “${above.name}”: pick a target outside the chain (e.g. a child of the root)`,
+    };
   }
   const kind: IkKind = chain.length === 1 ? "aim" : chain.length === 2 ? "twoBone" : "ccd";
   return { chain, target, kind };

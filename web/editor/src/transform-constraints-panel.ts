@@ -7,7 +7,15 @@
 // scrub too), so the viewport re-poses at once.
 import type { EditorBone, EditorTransform, EditorTransformProps } from "@gelenk/core";
 import { freeName } from "./bone-tool.js";
-import { type ConstraintsStatus, clampMix, constraintList, formatMix, stepField } from "./constraint-list.js";
+import {
+  type ConstraintsStatus,
+  clampMix,
+  constraintList,
+  formatMix,
+  memberAbove,
+  membersAndTarget,
+  stepField,
+} from "./constraint-list.js";
 import { el, renameField } from "./dom.js";
 import type { OverlayView } from "./overlays.js";
 import type { EditSession } from "./session.js";
@@ -52,27 +60,20 @@ export function transformFromSelection(
   bones: readonly EditorBone[],
   selection: readonly number[],
 ): TransformPlan | { error: string } {
-  const picked = selection.flatMap((i) => bones[i] ?? []);
-  const target = picked.at(-1);
-  if (!target || picked.length < 2) {
+  const picked = membersAndTarget(bones, selection, {
+    action: "Add transform",
+    needs: "the bones to constrain and then the target",
+    members: "the bones to constrain",
+  });
+  if ("error" in picked) return picked;
+  const { members, target } = picked;
+  const above = memberAbove(bones, target, members);
+  if (above) {
     return {
-      error:
-        picked.length === 1
-          ? `Add transform needs the bones to constrain and then the target: select them, then Shift-click the target “${target?.name}” last`
-          : "Add transform needs a selection: select the bones to constrain, then Shift-click the target bone last",
+      error: `The target “${target.name}” hangs below “${above.name}”, which it would move: pick a target that none of the constrained bones moves`,
     };
   }
-  const constrained = picked.slice(0, -1);
-  const ids = new Set(constrained.map((b) => b.id));
-  const byId = new Map(bones.map((b) => [b.id, b]));
-  for (let up = target.parent; up !== undefined; up = byId.get(up)?.parent) {
-    if (ids.has(up)) {
-      return {
-        error: `The target “${target.name}” hangs below “${byId.get(up)?.name}”, which it would move: pick a target that none of the constrained bones moves`,
-      };
-    }
-  }
-  return { bones: constrained, target };
+  return { bones: members, target };
 }
 
 const modeText = (t: EditorTransform) => `${t.local ? "Local" : "World"}${t.relative ? " · relative" : ""}`;
