@@ -1,7 +1,8 @@
 // The curve editor (issue 8): a key's span shows its curve with two Bézier handles;
 // dragging a handle reshapes the curve (the document's key gets the Bézier, the pose at the
 // span's middle follows it exactly), Escape puts a drag back, a typed handle coordinate is
-// one step, dragging a key down changes its value; each step undoes exactly.
+// one step, dragging a key down changes its value; each step undoes exactly. A key whose y
+// has a curve of its own (curveY, as Spine imports key them) shows and keeps it.
 import { expect, type Page, type TestInfo, test } from "@playwright/test";
 import { PNG } from "pngjs";
 import { nextFrames, openEditor, undoStep } from "./support";
@@ -167,5 +168,49 @@ test("handles reshape a span's curve and the pose follows; key drags, typed hand
   for (let i = 0; i < 3; i++) await undoStep(page);
   expect(await documentJson(page)).toBe(before);
   expect(await rotation(page)).toBeCloseTo(setup + 30, 2);
+  expect(errors).toEqual([]);
+});
+
+test("a key whose y has its own curve shows it, and a handle drag on x keeps it", async ({ page }) => {
+  const errors = await openEditor(page);
+  // x eases linearly to 10, y holds (stepped) and jumps at the next key: as a Spine import keys them.
+  const apart = {
+    name: "curvy",
+    duration: 1,
+    bones: {
+      [BONE]: {
+        translate: [
+          { time: 0, x: 0, y: 0, curveY: "stepped" },
+          { time: 1, x: 10, y: 10 },
+        ],
+      },
+    },
+  };
+  await page.evaluate((json) => {
+    (window.gelenk?.session as unknown as CurvesSession).run((e) => e.setAnimation(json));
+  }, JSON.stringify(apart));
+  await page.locator("#animate-toggle").click();
+  await page.locator("#animation-list [role=option]", { hasText: "curvy" }).click();
+  await page.locator(`.dopesheet-row[data-bone="${BONE}"][data-property="all"] .row-label`).click();
+  await page.locator(`.key[data-bone="${BONE}"][data-property="all"][data-frame="0"]`).click();
+  await page.locator("#curves-toggle").click();
+  // Two curves (x, y); only x's linear span has handles, y's stepped one has none.
+  await expect.poll(async () => (await points(page)).keys.length).toBe(4);
+  expect((await points(page)).handles).toHaveLength(2);
+  const before = await documentJson(page);
+  const translateKey = () =>
+    page.evaluate((bone) => {
+      const json = (window.gelenk?.session as unknown as CurvesSession).editor.animation("curvy");
+      type Keyed = { bones: Record<string, { translate?: { curve?: unknown; curveY?: unknown }[] }> };
+      return json ? (JSON.parse(json) as Keyed).bones[bone]?.translate?.[0] : undefined;
+    }, BONE);
+  const { keys, handles } = await points(page);
+  const [k0, k1] = keys as [Point, Point];
+  await drag(page, handles[0] as Point, [(k0[0] + k1[0]) / 2, k0[1]]);
+  const key = await translateKey();
+  expect(key?.curve).toHaveLength(4);
+  expect(key?.curveY).toBe("stepped");
+  await undoStep(page);
+  expect(await documentJson(page)).toBe(before);
   expect(errors).toEqual([]);
 });

@@ -230,6 +230,32 @@ export function setCurve(animation: AnimationJson, refs: readonly KeyRef[], curv
   return out;
 }
 
+/** The curve one value of a key moves by: y's own where the key gives y one (`curveY`). */
+export function curveOf(key: BoneKey, component: "x" | "y"): Curve | undefined {
+  return component === "y" && "curveY" in key && key.curveY !== undefined ? key.curveY : key.curve;
+}
+
+/**
+ * Sets the curve of one value of a key: on a key whose y has its own curve, only that
+ * value's (both again once they are the same); on any other key, the key's one curve.
+ */
+export function setComponentCurve(
+  animation: AnimationJson,
+  ref: KeyRef,
+  component: "x" | "y",
+  curve: Curve,
+): AnimationJson {
+  const old = keyAt(animation, ref);
+  if (!old || !("curveY" in old) || old.curveY === undefined) return setCurve(animation, [ref], curve);
+  const out = clone(animation);
+  const key = keyAt(out, ref) as XYKey;
+  if (component === "y") key.curveY = curve;
+  else if (curve === "linear") delete key.curve;
+  else key.curve = curve;
+  if (JSON.stringify(key.curveY) === JSON.stringify(key.curve ?? "linear")) delete key.curveY;
+  return out;
+}
+
 /** Sets one component (`x`, or `y` of a two-value key) of the keys' values. */
 export function setKeyComponent(
   animation: AnimationJson,

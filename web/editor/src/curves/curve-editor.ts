@@ -7,11 +7,11 @@
 import { readAnimation, writeAnimation } from "../animate/doc.js";
 import {
   type AnimationJson,
+  curveOf,
   durationOf,
   type KeyRef,
-  keyAt,
   sameKey,
-  setCurve,
+  setComponentCurve,
   setKeyComponent,
 } from "../animate/model.js";
 import { animateState } from "../animate/state.js";
@@ -19,8 +19,10 @@ import { el } from "../dom.js";
 import { numberField } from "../number-field.js";
 import type { EditSession } from "../session.js";
 import {
+  type Bezier,
   bezierOf,
   type Channel,
+  type Component,
   channelsOf,
   componentOf,
   draggedCurve,
@@ -87,24 +89,30 @@ export function createCurveEditor(root: HTMLElement, session: EditSession): Curv
   const bar = el("div", { class: "curves-bar" }, expand, fit, fieldBox, hint);
   root.append(bar, body);
 
-  /** The first selected key that starts a span with handles: the fields edit its curve. */
-  const editedKey = (): KeyRef | undefined => {
+  /**
+   * The first selected key that starts a span with handles, with the value whose curve
+   * that is (a key's y may have its own): the fields edit that curve.
+   */
+  const editedKey = (): { ref: KeyRef; component: Component; curve: Bezier } | undefined => {
     for (const channel of channels) {
       for (let i = 0; i + 1 < channel.keys.length; i++) {
-        if (selected(channel, i, animateState.selection) && bezierOf(channel.keys[i]?.curve)) return refOf(channel, i);
+        const key = channel.keys[i];
+        const curve = key && bezierOf(curveOf(key, channel.component));
+        const ref = refOf(channel, i);
+        if (curve && ref && selected(channel, i, animateState.selection)) {
+          return { ref, component: channel.component, curve };
+        }
       }
     }
     return undefined;
   };
 
   function setHandleCoordinate(index: number, value: number): void {
-    const ref = editedKey();
-    if (!animation || !ref) return;
-    const curve = bezierOf(keyAt(animation, ref)?.curve);
-    if (!curve) return;
-    const next: [number, number, number, number] = [...curve];
+    const edited = editedKey();
+    if (!animation || !edited) return;
+    const next: Bezier = [...edited.curve];
     next[index] = index % 2 === 0 ? Math.min(1, Math.max(0, value)) : value;
-    writeAnimation(session, setCurve(animation, [ref], next));
+    writeAnimation(session, setComponentCurve(animation, edited.ref, edited.component, next));
   }
 
   // --- drawing ---
@@ -257,8 +265,7 @@ export function createCurveEditor(root: HTMLElement, session: EditSession): Curv
     root.hidden = !animateState.active;
     hint.textContent = channels.length === 0 ? "Select keys in the timeline to see their curves" : "";
     const edited = editedKey();
-    const curve = edited && animation ? bezierOf(keyAt(animation, edited)?.curve) : undefined;
-    fields.forEach((f, i) => f.show(edited ? curve?.[i] : undefined));
+    fields.forEach((f, i) => f.show(edited?.curve[i]));
     fieldBox.toggleAttribute("data-disabled", !edited);
     draw();
   };
@@ -309,7 +316,7 @@ export function createCurveEditor(root: HTMLElement, session: EditSession): Curv
       const to = toGraph(local(e));
       if (grab.kind === "handle") {
         const curve = draggedCurve(fixed, grab.key, grab.handle, to);
-        if (curve) writeAnimation(session, setCurve(base, [ref], curve));
+        if (curve) writeAnimation(session, setComponentCurve(base, ref, fixed.component, curve));
       } else {
         const v = Math.round(to[1] * 100) / 100;
         writeAnimation(session, setKeyComponent(base, [ref], fixed.component, v));

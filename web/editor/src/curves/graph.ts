@@ -8,6 +8,7 @@ import {
   type BoneKey,
   type BoneProperty,
   type Curve,
+  curveOf,
   type KeyRef,
   sameKey,
   valueOf,
@@ -27,7 +28,7 @@ export interface Channel {
 /** The handles the linear and smoothstep curves have when drawn as Béziers. */
 const LINEAR: Bezier = [1 / 3, 1 / 3, 2 / 3, 2 / 3];
 const SMOOTHSTEP: Bezier = [1 / 3, 0, 2 / 3, 1];
-type Bezier = [number, number, number, number];
+export type Bezier = [number, number, number, number];
 
 /** The curves of the selected keys' timelines (rotate has one, the others x and y). */
 export function channelsOf(animation: AnimationJson, selection: readonly KeyRef[]): Channel[] {
@@ -70,7 +71,7 @@ export function spanOf(channel: Channel, i: number): Span | undefined {
   if (!a || !b) return undefined;
   const from: Point = [a.time, componentOf(a, channel.component)];
   const to: Point = [b.time, componentOf(b, channel.component)];
-  const h = bezierOf(a.curve);
+  const h = bezierOf(curveOf(a, channel.component));
   if (!h) return { from, to };
   const dt = to[0] - from[0];
   const dv = to[1] - from[1];
@@ -91,7 +92,8 @@ export function spanOf(channel: Channel, i: number): Span | undefined {
  */
 export function draggedCurve(channel: Channel, i: number, handle: 0 | 1, to: Point): Bezier | undefined {
   const span = spanOf(channel, i);
-  const old = bezierOf(channel.keys[i]?.curve);
+  const key = channel.keys[i];
+  const old = key && bezierOf(curveOf(key, channel.component));
   if (!span || !old) return undefined;
   const dt = span.to[0] - span.from[0];
   const dv = span.to[1] - span.from[1];
