@@ -116,9 +116,10 @@ pub fn two_bone(ik: &TwoBone) -> TwoBonePose {
 ///
 /// With d the distance to the target and s = d − reach + softness (how far the target is
 /// inside the soft zone), nothing changes while s ≤ 0; else the target moves in to the
-/// distance d − (s − softness·(1 − p²)), with p = min(1, s / 2·softness) − 1. So it reaches
-/// full reach only at d = reach + softness, and from there on stays `softness` closer than
-/// the target. Non-positive or non-finite softness, or a target on the origin, changes nothing.
+/// distance d − (s − softness·(1 − p²)) = reach − softness·p², with p = min(1, s / 2·softness)
+/// − 1. So the chain reaches full reach only at d = reach + softness and stays straight
+/// beyond; the target never moves past the origin. Non-positive or non-finite softness, or
+/// a target on the origin, changes nothing.
 pub fn soften_target(origin: [f32; 2], target: [f32; 2], reach: f32, softness: f32) -> [f32; 2] {
     let (dx, dy) = (target[0] as f64 - origin[0] as f64, target[1] as f64 - origin[1] as f64);
     let distance = (dx * dx + dy * dy).sqrt();
@@ -131,7 +132,9 @@ pub fn soften_target(origin: [f32; 2], target: [f32; 2], reach: f32, softness: f
         return target;
     }
     let p = (inside / (2.0 * softness)).min(1.0) - 1.0;
-    let pull = (inside - softness * (1.0 - p * p)) / distance;
+    // At most to the origin: for softness above the reach, Spine's formula would pull the
+    // target past it, and the chain would turn away from the target.
+    let pull = ((inside - softness * (1.0 - p * p)) / distance).min(1.0);
     [(target[0] as f64 - pull * dx) as f32, (target[1] as f64 - pull * dy) as f32]
 }
 
