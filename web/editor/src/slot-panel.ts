@@ -129,7 +129,8 @@ export function createSlotPanel(root: HTMLElement, session: EditSession): void {
     { class: "field skin-field" },
     el("label", { class: "field-label", for: skin.id }, "Skin"),
     skin,
-    el("div", { class: "button-row" }, skinName, addSkin, deleteSkin),
+    skinName,
+    el("div", { class: "button-row" }, addSkin, deleteSkin),
   );
   /** The shown skin's name (the default skin's when none is chosen). */
   const shownSkin = () => session.skin ?? session.skinNames()[0];
