@@ -183,6 +183,13 @@ pub fn apply_animation(
         if let Some(dark) = sample(&timeline.dark, time) {
             state.dark = dark;
         }
+        // Channels with curves of their own (empty for most timelines).
+        for (value, keys) in state.color.iter_mut().zip(&timeline.color_channels) {
+            *value = sample(keys, time).unwrap_or(*value);
+        }
+        for (value, keys) in state.dark.iter_mut().zip(&timeline.dark_channels) {
+            *value = sample(keys, time).unwrap_or(*value);
+        }
         if let Some(blur) = sample(&timeline.blur, time) {
             state.blur = blur;
         }

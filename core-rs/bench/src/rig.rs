@@ -324,6 +324,7 @@ fn animation(rng: &mut Rng, name: &str, duration: f32, bones: &[FileBone], slots
                     time: k as f32 * duration / 3.0,
                     color: (*c).to_owned(),
                     curve: curve(rng),
+                    curves: Vec::new(),
                 })
                 .collect();
             slot_timelines.insert(slot.name.clone(), FileSlotTimelines { color: keys, ..FileSlotTimelines::default() });

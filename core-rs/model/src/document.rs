@@ -140,6 +140,10 @@ pub struct SlotTimeline {
     pub slot: usize,
     pub color: Vec<Key<[f32; 4]>>,
     pub dark: Vec<Key<[f32; 3]>>,
+    /// Where keys give each channel a curve of its own: `color`'s channels apart (r, g, b,
+    /// a), each on its curves, sampled instead of it; empty otherwise. So for `dark`.
+    pub color_channels: Vec<Vec<Key<f32>>>,
+    pub dark_channels: Vec<Vec<Key<f32>>>,
     pub attachment: Vec<AttachmentKey>,
     pub blur: Vec<Key<f32>>,
 }

@@ -510,6 +510,10 @@ pub struct FileColorKey {
     pub color: String,
     #[serde(default, skip_serializing_if = "is_default")]
     pub curve: FileCurve,
+    /// A curve per channel to the next key (r, g, b and for `color` a), where they differ
+    /// (as Spine keys them); `curve` is then unused.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub curves: Vec<FileCurve>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -639,17 +639,46 @@ impl<'a> Validator<'a> {
         }
     }
 
-    fn color_keys(&mut self, path: &str, keys: &[FileColorKey], with_alpha: bool) -> Vec<Key<[f32; 4]>> {
-        let keys = keys
+    /// A colour timeline's keys, and where some key gives each channel its own curve, the
+    /// first `channels` channels apart on their curves (else none).
+    fn color_keys(
+        &mut self,
+        path: &str,
+        keys: &[FileColorKey],
+        with_alpha: bool,
+    ) -> (Vec<Key<[f32; 4]>>, ChannelKeys) {
+        let channels = if with_alpha { 4 } else { 3 };
+        let keys: Vec<Key<([f32; 4], Vec<Curve>)>> = keys
             .iter()
             .enumerate()
             .map(|(i, k)| {
                 let path = format!("{path}[{i}]");
                 let color = self.color(format!("{path}.color"), &k.color, with_alpha);
-                self.key(&path, k.time, &[], color, &k.curve)
+                if !k.curves.is_empty() && k.curves.len() != channels {
+                    let what = if with_alpha { "r, g, b, a" } else { "r, g, b" };
+                    self.problem(
+                        format!("{path}.curves"),
+                        format!("{} curves; one per channel ({what})", k.curves.len()),
+                    );
+                }
+                let curves = k.curves.iter().map(|c| self.curve(&path, "curves", c)).collect();
+                let key = self.key(&path, k.time, &[], color, &k.curve);
+                Key { time: key.time, value: (key.value, curves), curve: key.curve }
             })
             .collect();
-        sorted(keys)
+        let keys = sorted(keys);
+        let apart = if keys.iter().any(|k| !k.value.1.is_empty()) {
+            (0..channels)
+                .map(|c| {
+                    let curve = |k: &Key<([f32; 4], Vec<Curve>)>| k.value.1.get(c).copied().unwrap_or(k.curve);
+                    keys.iter().map(|k| Key { time: k.time, value: k.value.0[c], curve: curve(k) }).collect()
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let whole = keys.into_iter().map(|k| Key { time: k.time, value: k.value.0, curve: k.curve }).collect();
+        (whole, apart)
     }
 
     fn time(&mut self, path: String, time: f32) {
@@ -696,11 +725,12 @@ impl<'a> Validator<'a> {
                 self.problem(path, "no slot has this name");
                 continue;
             };
-            let dark = self
-                .color_keys(&format!("{path}.dark"), &t.dark, false)
+            let (dark, dark_channels) = self.color_keys(&format!("{path}.dark"), &t.dark, false);
+            let dark = dark
                 .into_iter()
                 .map(|k| Key { time: k.time, value: [k.value[0], k.value[1], k.value[2]], curve: k.curve })
                 .collect();
+            let (color, color_channels) = self.color_keys(&format!("{path}.color"), &t.color, true);
             let mut attachment = Vec::with_capacity(t.attachment.len());
             for (i, k) in t.attachment.iter().enumerate() {
                 let key_path = format!("{path}.attachment[{i}]");
@@ -719,13 +749,7 @@ impl<'a> Validator<'a> {
             if let Some((i, k)) = blur.iter().enumerate().find(|(_, k)| k.value < 0.0) {
                 self.problem(format!("{path}.blur[{i}].value"), format!("{}; a blur radius is not negative", k.value));
             }
-            slots.push(SlotTimeline {
-                slot,
-                color: self.color_keys(&format!("{path}.color"), &t.color, true),
-                dark,
-                attachment,
-                blur,
-            });
+            slots.push(SlotTimeline { slot, color, dark, color_channels, dark_channels, attachment, blur });
         }
         let mut draw_order = Vec::with_capacity(anim.draw_order.len());
         for (i, k) in anim.draw_order.iter().enumerate() {
@@ -926,6 +950,9 @@ fn last_time<V>(keys: &[Key<V>]) -> f32 {
 }
 
 /// Keys in time order; keys with equal times keep their file order.
+/// A timeline's values apart, each channel's keys on its own curves.
+type ChannelKeys = Vec<Vec<Key<f32>>>;
+
 fn sorted<V>(mut keys: Vec<Key<V>>) -> Vec<Key<V>> {
     sort_by_time(&mut keys, |k| k.time);
     keys

@@ -137,6 +137,26 @@ fn a_curve_of_y_alone_is_checked_and_keys_y_apart() {
 }
 
 #[test]
+fn colour_keys_with_a_curve_per_channel_need_one_per_channel() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"b"}],"slots":[{"name":"s","bone":"b"}],
+            "animations":[{"name":"a","slots":{"s":{"color":[{"time":0,"color":"000000ff","curves":["stepped","linear"]}]}}}]}"#,
+    );
+    assert_eq!(p, ["animations.a.slots.s.color[0].curves: 2 curves; one per channel (r, g, b, a)"]);
+    let d = load(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"b"}],"slots":[{"name":"s","bone":"b"}],
+            "animations":[{"name":"a","slots":{"s":{"color":[
+                {"time":0,"color":"00000000","curves":["stepped","linear","linear","smoothstep"]},
+                {"time":1,"color":"ffffffff"}]}}}]}"#,
+    )
+    .unwrap();
+    let t = &d.animations[0].slots[0];
+    assert_eq!(t.color_channels.len(), 4);
+    assert_eq!(t.color_channels[0][0].curve, Curve::Stepped);
+    assert_eq!(t.color_channels[3][0].curve, Curve::Smoothstep);
+}
+
+#[test]
 fn blend_spaces_are_checked() {
     let p = problems(
         r#"{"format":"gelenk","version":1,"animations":[{"name":"walk"}],

@@ -1,7 +1,7 @@
 //! Spine animations → Gelenk animations: bone, slot, IK, deform, draw order and event
 //! timelines (curves through [`crate::curves`]).
 
-use crate::curves::{build, build_each, percent_curve, Channel, Curve, Key, OutKey};
+use crate::curves::{build, build_each, percent_curve, Channel, Curve, Key};
 use crate::json::{err, format_color, index, join, parse_color, At, Res};
 use crate::report::{feature, Report};
 use crate::skeleton::{IkSetup, Skeleton};
@@ -248,18 +248,6 @@ fn two_values(b: At, name: &str, default: f64, angle: bool, report: &mut Report)
     Ok(Some(vec![one(sx, &xk)?, one(sy, &yk)?]))
 }
 
-fn build_as(chans: &[Channel], report: &mut Report, path: &str, approx: &'static str) -> Vec<OutKey> {
-    let mut local = Report::default();
-    let keys = build(chans, &mut local, path);
-    for (what, count, first) in local.items() {
-        let what = if what == feature::CURVE_APPROXIMATED { approx } else { what };
-        for _ in 0..count {
-            report.add(what, first);
-        }
-    }
-    keys
-}
-
 fn read_bone(b: At, report: &mut Report) -> Res<FileBoneTimelines> {
     let mut t = FileBoneTimelines::default();
     for (key, _) in b.entries_here()? {
@@ -331,8 +319,21 @@ fn color_channels(keys: At, field: &str, setup: &[f64]) -> Res<Vec<Channel>> {
     Ok(out)
 }
 
-fn color_keys(out: Vec<OutKey>) -> Vec<FileColorKey> {
-    out.into_iter().map(|(time, v, curve)| FileColorKey { time: time as f32, color: format_color(&v), curve }).collect()
+/// Colour keys with a curve per channel: one `curve` where they agree, else `curves`.
+fn color_keys(chans: &[Channel], report: &mut Report, path: &str) -> Vec<FileColorKey> {
+    build_each(chans, report, path)
+        .into_iter()
+        .map(|(time, v, curves)| {
+            let curve = curves.first().copied().unwrap_or_default();
+            let apart = curves.iter().any(|c| *c != curve);
+            FileColorKey {
+                time: time as f32,
+                color: format_color(&v),
+                curve,
+                curves: if apart { curves } else { Vec::new() },
+            }
+        })
+        .collect()
 }
 
 /// Light and dark colour keys (`rgba2`, `rgb2`): `light` has `light_channels` channels.
@@ -411,11 +412,8 @@ fn read_slot(s: At, slot: &str, skeleton: &Skeleton, report: &mut Report) -> Res
             }
             light.push(Channel { keys: Vec::new(), angle: false, constant: setup[3] });
         }
-        t.color = color_keys(build(&light, report, &path));
-        t.dark = build(&dark, report, &path)
-            .into_iter()
-            .map(|(time, v, curve)| FileColorKey { time: time as f32, color: format_color(&v), curve })
-            .collect();
+        t.color = color_keys(&light, report, &path);
+        t.dark = color_keys(&dark, report, &path);
         return Ok(t);
     }
     if let Some((v, path)) = sub("rgba")? {
@@ -423,7 +421,7 @@ fn read_slot(s: At, slot: &str, skeleton: &Skeleton, report: &mut Report) -> Res
             report.add(feature::DUPLICATE_TIMELINE, &path);
         }
         let chans = color_channels(At { value: v, path: &path }, "color", &setup)?;
-        t.color = color_keys(build(&chans, report, &path));
+        t.color = color_keys(&chans, report, &path);
     } else if s.has("rgb") || s.has("alpha") {
         let mut chans: Vec<Channel> = match sub("rgb")? {
             Some((v, path)) => color_channels(At { value: v, path: &path }, "color", &setup[..3])?,
@@ -438,7 +436,7 @@ fn read_slot(s: At, slot: &str, skeleton: &Skeleton, report: &mut Report) -> Res
             }
             None => chans.push(Channel { keys: Vec::new(), angle: false, constant: setup[3] }),
         }
-        t.color = color_keys(build_as(&chans, report, &path, feature::CHANNELS_MERGED));
+        t.color = color_keys(&chans, report, &path);
     }
     Ok(t)
 }

@@ -58,7 +58,6 @@ pub mod feature {
     pub const CURVE_APPROXIMATED: &str = "curve whose values need different curves (one curve used)";
     pub const FLAT_BEZIER: &str = "Bézier on a span whose value does not change (made linear)";
     pub const CURVE_CLAMPED: &str = "Bézier handle outside its span's time (clamped)";
-    pub const CHANNELS_MERGED: &str = "separate rgb and alpha timelines whose curves differ (merged; one curve used)";
     pub const IK_TOO_MANY_BONES: &str = "IK constraint with more than two bones (dropped)";
     pub const IK_KEY_OPTION: &str = "IK key turning stretch or compress on or off (dropped)";
     pub const SKIN_CONSTRAINTS: &str = "skin-specific bones or constraints (always active here)";

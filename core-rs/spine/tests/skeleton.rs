@@ -528,7 +528,6 @@ fn report_counts_what_cannot_be_imported() {
     );
     // x and y with curves of their own keep them: nothing approximated.
     assert_eq!(r.count(feature::CURVE_APPROXIMATED), 0, "{r}");
-    assert_eq!(r.count(feature::CHANNELS_MERGED), 0, "{r}");
     // The transform timeline's key at 2 s sets the animation's length.
     assert_eq!(import.file.animations[0].duration, Some(2.0));
     let text = r.to_string();
@@ -893,6 +892,42 @@ fn colour_keys_with_bezier_channels_pose_as_spine() {
         }
         for c in 0..3 {
             assert!((slot.dark[c] as f64 - dark).abs() < TOLERANCE, "dark {c} at {t}: {:?} vs {dark}", slot.dark);
+        }
+    }
+}
+
+#[test]
+fn colour_channels_with_curves_of_their_own_pose_as_spine() {
+    // rgba: a different Bézier per channel over one span.
+    let hs = [[0.1, 0.0, 0.2, 1.0], [0.3, 0.0, 0.45, 0.2], [0.05, 0.9, 0.3, 1.0], [0.25, 0.5, 0.25, 0.5]];
+    // rgb linear from 0 to 1 over 0–1, alpha a Bézier from 1 to 0 over 0–0.5: merged at
+    // the union of their times, the inserted key's colour rounds to 1/255.
+    let ha = [0.1, 1.0, 0.2, 0.0];
+    let rig = skeleton(json!({
+        "bones": [ { "name": "root" } ],
+        "slots": [ { "name": "s", "bone": "root" }, { "name": "t", "bone": "root" } ],
+        "animations": { "fade": { "slots": {
+            "s": { "rgba": [ { "color": "00000000", "curve": hs.concat() }, { "time": 0.5, "color": "ffffffff" } ] },
+            "t": {
+                "rgb": [ { "color": "000000" }, { "time": 1, "color": "ffffff" } ],
+                "alpha": [ { "value": 1, "curve": ha }, { "time": 0.5, "value": 0 } ]
+            }
+        } } }
+    }));
+    let import = run(&rig);
+    assert!(import.report.is_empty(), "{}", import.report);
+    assert_eq!(import.file.animations[0].slots["s"].color[0].curves.len(), 4);
+    for t in [0.05, 0.15, 0.3, 0.45, 0.75] {
+        let (_, instance) = posed(&import, Some("fade"), t as f32);
+        let s = &instance.local().slots[0];
+        for (c, h) in hs.iter().enumerate() {
+            let want = if t >= 0.5 { 1.0 } else { bezier(0.0, 0.0, *h, 0.5, 1.0, t) };
+            assert!((s.color[c] as f64 - want).abs() < TOLERANCE, "s channel {c} at {t}: {:?} vs {want}", s.color);
+        }
+        let u = &instance.local().slots[1];
+        let alpha = if t >= 0.5 { 0.0 } else { bezier(0.0, 1.0, ha, 0.5, 0.0, t) };
+        for (c, want) in [t, t, t, alpha].into_iter().enumerate() {
+            assert!((u.color[c] as f64 - want).abs() < 1.0 / 255.0, "t channel {c} at {t}: {:?} vs {want}", u.color);
         }
     }
 }
