@@ -199,14 +199,23 @@ pub fn apply_animation(
         }
     }
     for timeline in &animation.ik {
-        if let (true, Some(value)) = (mask.has(ik_bone(doc, timeline.ik)), sample(&timeline.keys, time)) {
+        if let (true, Some(mut value)) = (mask.has(ik_bone(doc, timeline.ik)), sample(&timeline.keys, time)) {
+            // The mix and softness on curves of their own, where they have them.
+            for (v, keys) in [&mut value.mix, &mut value.softness].into_iter().zip(&timeline.channels) {
+                *v = sample(keys, time).unwrap_or(*v);
+            }
             if let Some(state) = pose.ik.get_mut(timeline.ik) {
                 *state = value;
             }
         }
     }
     for timeline in &animation.transform {
-        if let (true, Some(value)) = (mask.has(transform_bone(doc, timeline.transform)), sample(&timeline.keys, time)) {
+        if let (true, Some(mut value)) =
+            (mask.has(transform_bone(doc, timeline.transform)), sample(&timeline.keys, time))
+        {
+            for (v, keys) in value.iter_mut().zip(&timeline.channels) {
+                *v = sample(keys, time).unwrap_or(*v);
+            }
             if let Some(state) = pose.transform.get_mut(timeline.transform) {
                 *state = value;
             }

@@ -162,6 +162,9 @@ pub struct IkTimeline {
     /// Index into [`Document::ik`].
     pub ik: usize,
     pub keys: Vec<Key<IkValue>>,
+    /// Where keys give the mix and the softness curves of their own: the two apart, sampled
+    /// instead of the keys' (empty otherwise).
+    pub channels: Vec<Vec<Key<f32>>>,
 }
 
 /// Keys of one transform constraint's mixes (rotate, x, y, scale x, scale y, shear y).
@@ -170,6 +173,9 @@ pub struct TransformTimeline {
     /// Index into [`Document::transform`].
     pub transform: usize,
     pub keys: Vec<Key<[f32; 6]>>,
+    /// Where keys give each mix a curve of its own: the six apart, sampled instead of the
+    /// keys' (empty otherwise).
+    pub channels: Vec<Vec<Key<f32>>>,
 }
 
 /// A mesh that some animation deforms: a slot and attachment name, and where its offsets

@@ -398,6 +398,10 @@ pub struct FileTransformKey {
     pub mix_shear_y: Option<f32>,
     #[serde(default, skip_serializing_if = "is_default")]
     pub curve: FileCurve,
+    /// A curve per mix to the next key (rotate, x, y, scale x, scale y, shear y), where
+    /// they differ (as Spine keys them); `curve` is then unused.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub curves: Vec<FileCurve>,
 }
 
 /// An IK constraint's mix (interpolated by the curve) and bend direction (held until the
@@ -414,6 +418,10 @@ pub struct FileIkKey {
     pub bend: Option<IkBend>,
     #[serde(default, skip_serializing_if = "is_default")]
     pub curve: FileCurve,
+    /// A curve for the mix and one for the softness to the next key, where they differ (as
+    /// Spine keys them); `curve` is then unused.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub curves: Vec<FileCurve>,
 }
 
 /// Offsets added to a mesh's vertices before skinning: one per vertex of an unweighted

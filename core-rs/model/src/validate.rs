@@ -640,45 +640,30 @@ impl<'a> Validator<'a> {
     }
 
     /// A colour timeline's keys, and where some key gives each channel its own curve, the
-    /// first `channels` channels apart on their curves (else none).
-    fn color_keys(
-        &mut self,
-        path: &str,
-        keys: &[FileColorKey],
-        with_alpha: bool,
-    ) -> (Vec<Key<[f32; 4]>>, ChannelKeys) {
-        let channels = if with_alpha { 4 } else { 3 };
-        let keys: Vec<Key<([f32; 4], Vec<Curve>)>> = keys
+    /// channels apart (else none).
+    fn color_keys(&mut self, path: &str, keys: &[FileColorKey], with_alpha: bool) -> (Vec<Key<[f32; 4]>>, ChannelKeys) {
+        let names: &[&str] = if with_alpha { &["r", "g", "b", "a"] } else { &["r", "g", "b"] };
+        let keys = keys
             .iter()
             .enumerate()
             .map(|(i, k)| {
                 let path = format!("{path}[{i}]");
                 let color = self.color(format!("{path}.color"), &k.color, with_alpha);
-                if !k.curves.is_empty() && k.curves.len() != channels {
-                    let what = if with_alpha { "r, g, b, a" } else { "r, g, b" };
-                    self.problem(
-                        format!("{path}.curves"),
-                        format!("{} curves; one per channel ({what})", k.curves.len()),
-                    );
-                }
-                let curves = k.curves.iter().map(|c| self.curve(&path, "curves", c)).collect();
+                let curves = self.channel_curves(&path, &k.curves, names);
                 let key = self.key(&path, k.time, &[], color, &k.curve);
                 Key { time: key.time, value: (key.value, curves), curve: key.curve }
             })
             .collect();
-        let keys = sorted(keys);
-        let apart = if keys.iter().any(|k| !k.value.1.is_empty()) {
-            (0..channels)
-                .map(|c| {
-                    let curve = |k: &Key<([f32; 4], Vec<Curve>)>| k.value.1.get(c).copied().unwrap_or(k.curve);
-                    keys.iter().map(|k| Key { time: k.time, value: k.value.0[c], curve: curve(k) }).collect()
-                })
-                .collect()
-        } else {
-            Vec::new()
-        };
-        let whole = keys.into_iter().map(|k| Key { time: k.time, value: k.value.0, curve: k.curve }).collect();
-        (whole, apart)
+        apart(sorted(keys), names.len())
+    }
+
+    /// A key's curves per channel (`names`), checked: none, or one per channel.
+    fn channel_curves(&mut self, path: &str, curves: &[FileCurve], names: &[&str]) -> Vec<Curve> {
+        if !curves.is_empty() && curves.len() != names.len() {
+            let what = names.join(", ");
+            self.problem(format!("{path}.curves"), format!("{} curves; one per channel ({what})", curves.len()));
+        }
+        curves.iter().map(|c| self.curve(path, "curves", c)).collect()
     }
 
     fn time(&mut self, path: String, time: f32) {
@@ -812,10 +797,17 @@ impl<'a> Validator<'a> {
                         self.problem(format!("{key_path}.softness"), format!("{softness}; a distance of 0 or more"));
                     }
                     let value = IkValue { mix, softness, bend: k.bend.unwrap_or(constraint.bend) };
-                    self.key(&key_path, k.time, &[mix, softness], value, &k.curve)
+                    let curves = self.channel_curves(&key_path, &k.curves, &["mix", "softness"]);
+                    let key = self.key(&key_path, k.time, &[mix, softness], [mix, softness], &k.curve);
+                    (
+                        Key { time: key.time, value, curve: key.curve },
+                        Key { time: key.time, value: (key.value, curves), curve: key.curve },
+                    )
                 })
-                .collect();
-            ik.push(IkTimeline { ik: index, keys: sorted(keys) });
+                .collect::<Vec<_>>();
+            // One sort for both lists: sort the pairs by time.
+            let (keys, values): (Vec<_>, Vec<_>) = sorted_by_time(keys, |k| k.0.time).into_iter().unzip();
+            ik.push(IkTimeline { ik: index, keys, channels: apart(values, 2).1 });
         }
         let mut transform = Vec::with_capacity(anim.transform.len());
         for (name, keys) in &anim.transform {
@@ -845,10 +837,13 @@ impl<'a> Validator<'a> {
                         }
                     }
                     let value = mixes.map(|(_, m)| m);
-                    self.key(&key_path, k.time, &value, value, &k.curve)
+                    let curves = self.channel_curves(&key_path, &k.curves, &mixes.map(|(name, _)| name));
+                    let key = self.key(&key_path, k.time, &value, value, &k.curve);
+                    Key { time: key.time, value: (key.value, curves), curve: key.curve }
                 })
                 .collect();
-            transform.push(TransformTimeline { transform: index, keys: sorted(keys) });
+            let (keys, channels) = apart(sorted(keys), 6);
+            transform.push(TransformTimeline { transform: index, keys, channels });
         }
         if self.keys > MAX_KEYS {
             self.problem(&base, format!("the document has more than {MAX_KEYS} keys"));
@@ -953,9 +948,29 @@ fn last_time<V>(keys: &[Key<V>]) -> f32 {
 /// A timeline's values apart, each channel's keys on its own curves.
 type ChannelKeys = Vec<Vec<Key<f32>>>;
 
-fn sorted<V>(mut keys: Vec<Key<V>>) -> Vec<Key<V>> {
-    sort_by_time(&mut keys, |k| k.time);
-    keys
+/// Keys with their curves per channel as the keys and, where some key has such curves, the
+/// first `channels` values apart (a key without them uses its one curve for each).
+fn apart<const N: usize>(keys: Vec<Key<([f32; N], Vec<Curve>)>>, channels: usize) -> (Vec<Key<[f32; N]>>, ChannelKeys) {
+    let parts = if keys.iter().any(|k| !k.value.1.is_empty()) {
+        (0..channels.min(N))
+            .map(|c| {
+                let curve = |k: &Key<([f32; N], Vec<Curve>)>| k.value.1.get(c).copied().unwrap_or(k.curve);
+                keys.iter().map(|k| Key { time: k.time, value: k.value.0[c], curve: curve(k) }).collect()
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    (keys.into_iter().map(|k| Key { time: k.time, value: k.value.0, curve: k.curve }).collect(), parts)
+}
+
+fn sorted<V>(keys: Vec<Key<V>>) -> Vec<Key<V>> {
+    sorted_by_time(keys, |k| k.time)
+}
+
+fn sorted_by_time<T>(mut items: Vec<T>, time: impl Fn(&T) -> f32) -> Vec<T> {
+    sort_by_time(&mut items, time);
+    items
 }
 
 /// Puts `items` in time order, keeping the file order of equal times. One sort of (time,

@@ -157,6 +157,18 @@ fn colour_keys_with_a_curve_per_channel_need_one_per_channel() {
 }
 
 #[test]
+fn constraint_keys_with_a_curve_per_mix_need_one_per_mix() {
+    let p = problems(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"a"},{"name":"b","parent":"a"},{"name":"t"}],
+            "ik":[{"name":"k","type":"aim","bones":["b"],"target":"t"}],
+            "transform":[{"name":"x","bones":["b"],"target":"t"}],
+            "animations":[{"name":"go","ik":{"k":[{"time":0,"curves":["stepped"]}]},
+                           "transform":{"x":[{"time":0,"curves":["stepped","linear","linear","linear","linear","linear"]}]}}]}"#,
+    );
+    assert_eq!(p, ["animations.go.ik.k[0].curves: 1 curves; one per channel (mix, softness)"]);
+}
+
+#[test]
 fn blend_spaces_are_checked() {
     let p = problems(
         r#"{"format":"gelenk","version":1,"animations":[{"name":"walk"}],

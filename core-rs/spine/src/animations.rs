@@ -1,7 +1,7 @@
 //! Spine animations → Gelenk animations: bone, slot, IK, deform, draw order and event
 //! timelines (curves through [`crate::curves`]).
 
-use crate::curves::{build, build_each, percent_curve, Channel, Curve, Key};
+use crate::curves::{build, one_or_apart, percent_curve, Channel, Curve, Key};
 use crate::json::{err, format_color, index, join, parse_color, At, Res};
 use crate::report::{feature, Report};
 use crate::skeleton::{IkSetup, Skeleton};
@@ -272,13 +272,17 @@ fn read_bone(b: At, report: &mut Report) -> Res<FileBoneTimelines> {
         let chans = channels(At { value: v, path: &path }, &[("value", 0.0)], true)?;
         t.rotate = build(&chans, report, &path)
             .into_iter()
-            .map(|(time, v, curve)| FileValueKey { time: time as f32, value: v[0] as f32, curve })
+            .map(|(time, v, curves)| FileValueKey {
+                time: time as f32,
+                value: v[0] as f32,
+                curve: curves.first().copied().unwrap_or_default(),
+            })
             .collect();
     }
     for (name, default, angle) in [("translate", 0.0, false), ("scale", 1.0, false), ("shear", 0.0, true)] {
         if let Some(chans) = two_values(b, name, default, angle, report)? {
             // x and y each keep their own curve (y's written only where it differs).
-            let keys = build_each(&chans, report, &join(b.path, name))
+            let keys = build(&chans, report, &join(b.path, name))
                 .into_iter()
                 .map(|(time, v, curves)| FileVectorKey {
                     time: time as f32,
@@ -321,7 +325,7 @@ fn color_channels(keys: At, field: &str, setup: &[f64]) -> Res<Vec<Channel>> {
 
 /// Colour keys with a curve per channel: one `curve` where they agree, else `curves`.
 fn color_keys(chans: &[Channel], report: &mut Report, path: &str) -> Vec<FileColorKey> {
-    build_each(chans, report, path)
+    build(chans, report, path)
         .into_iter()
         .map(|(time, v, curves)| {
             let curve = curves.first().copied().unwrap_or_default();
@@ -443,7 +447,7 @@ fn read_slot(s: At, slot: &str, skeleton: &Skeleton, report: &mut Report) -> Res
 
 /// `setup`: the constraint's mix and bendPositive, shown before its first key.
 /// A transform timeline: six mixes per key, `mixY` defaulting to the key's `mixX` and
-/// `mixScaleY` to its `mixScaleX` (as Spine reads them); one curve serves all six.
+/// `mixScaleY` to its `mixScaleX` (as Spine reads them), each on its own curve.
 fn read_transform(keys: At, setup: [f64; 6], report: &mut Report) -> Res<Vec<FileTransformKey>> {
     let mut chans: Vec<Channel> =
         setup.iter().map(|&constant| Channel { keys: Vec::new(), angle: false, constant }).collect();
@@ -474,7 +478,8 @@ fn read_transform(keys: At, setup: [f64; 6], report: &mut Report) -> Res<Vec<Fil
     let out = build(&chans, report, keys.path);
     Ok(out
         .into_iter()
-        .map(|(time, v, curve)| {
+        .map(|(time, v, curves)| {
+            let (curve, curves) = one_or_apart(curves);
             let m = |j: usize| Some(v[j].clamp(0.0, 1.0) as f32);
             FileTransformKey {
                 time: time as f32,
@@ -485,6 +490,7 @@ fn read_transform(keys: At, setup: [f64; 6], report: &mut Report) -> Res<Vec<Fil
                 mix_scale_y: m(4),
                 mix_shear_y: m(5),
                 curve,
+                curves,
             }
         })
         .collect())
@@ -512,7 +518,8 @@ fn read_ik(keys: At, setup: IkSetup, report: &mut Report) -> Res<Vec<FileIkKey>>
     let out = build(&chans, report, keys.path);
     Ok(out
         .into_iter()
-        .map(|(time, v, curve)| {
+        .map(|(time, v, curves)| {
+            let (curve, curves) = one_or_apart(curves);
             let bend = bends.iter().rev().find(|b| b.0 <= time + 1e-9).map_or(setup.bend_positive, |b| b.1);
             FileIkKey {
                 time: time as f32,
@@ -520,6 +527,7 @@ fn read_ik(keys: At, setup: IkSetup, report: &mut Report) -> Res<Vec<FileIkKey>>
                 softness: keyed_softness.then_some(v[1] as f32),
                 bend: Some(if bend { IkBend::Positive } else { IkBend::Negative }),
                 curve,
+                curves,
             }
         })
         .collect())

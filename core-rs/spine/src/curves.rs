@@ -2,14 +2,12 @@
 //!
 //! A Spine key's curve runs to the next key: `"stepped"`, linear (absent) or per value a
 //! cubic Bézier `[cx1, cy1, cx2, cy2]` in absolute time and value from (t0, v0) to
-//! (t1, v1). Gelenk's key has a CSS-style Bézier normalised to its span: one per value
-//! ([`build_each`], bone vectors) or one shared by all of the key's values ([`build`]). The
-//! values of several Spine timelines (translatex + translatey, rgb + alpha) are first
-//! brought to the union of their key times: each value's cubic is cut exactly at the new
-//! times (de Casteljau). With a curve per value that is exact but for Béziers on flat
-//! spans; with a shared one, where two values that change over a span need different
-//! curves, the value that changes most gives the curve and the span is counted in the
-//! report.
+//! (t1, v1). A Gelenk key has a CSS-style Bézier normalised to its span, one for all of its
+//! values or one per value (`curveY`, `curves`). The values of several Spine timelines
+//! (translatex + translatey, rgb + alpha) are first brought to the union of their key
+//! times: each value's cubic is cut exactly at the new times (de Casteljau), then each
+//! value gets its own normalised curve ([`build`]): exact, but for a Bézier on a flat span
+//! that cannot be cut where its value turns.
 //!
 //! Gelenk turns rotations the shorter way between keys, Spine by the keyed difference: a
 //! span turning 180° or more is cut into pieces below that, exactly.
@@ -42,8 +40,8 @@ pub(crate) struct Channel {
     pub constant: f64,
 }
 
-/// A Gelenk key: time, one value per channel, the curve to the next key.
-pub(crate) type OutKey = (f64, Vec<f64>, FileCurve);
+/// A Gelenk key: time, one value per channel, each channel's curve to the next key.
+pub(crate) type OutKey = (f64, Vec<f64>, Vec<FileCurve>);
 
 const FLAT: f64 = 1e-6;
 const HANDLE: f64 = 1e-5;
@@ -188,15 +186,16 @@ impl Channel {
     }
 }
 
-/// What one channel's piece needs of the shared curve.
+/// What one channel's piece needs of its curve.
 enum Need {
     /// Any curve gives the same values (the value does not change).
     Any,
     /// A flat span with a Bézier that bulges: not representable.
     Bulge,
     Stepped,
-    Linear(f64),
-    Bezier([f64; 4], f64),
+    Linear,
+    /// Normalised handles.
+    Bezier([f64; 4]),
 }
 
 /// `end`: the channel's value at the piece's end (a hold that ends where it started
@@ -206,7 +205,7 @@ fn need(piece: &Piece, end: f64) -> Need {
         Piece::Hold(v) if (end - v).abs() <= FLAT => Need::Any,
         Piece::Hold(_) => Need::Stepped,
         Piece::Linear(a, b) if (b - a).abs() <= FLAT => Need::Any,
-        Piece::Linear(a, b) => Need::Linear((b - a).abs()),
+        Piece::Linear(..) => Need::Linear,
         Piece::Cubic(c) => {
             let (t0, v0, t1, v1) = (c[0][0], c[0][1], c[3][0], c[3][1]);
             let dv = v1 - v0;
@@ -218,102 +217,47 @@ fn need(piece: &Piece, end: f64) -> Need {
                 }
             } else {
                 let dt = (t1 - t0).max(f64::MIN_POSITIVE);
-                Need::Bezier(
-                    [(c[1][0] - t0) / dt, (c[1][1] - v0) / dv, (c[2][0] - t0) / dt, (c[2][1] - v0) / dv],
-                    dv.abs(),
-                )
+                Need::Bezier([(c[1][0] - t0) / dt, (c[1][1] - v0) / dv, (c[2][0] - t0) / dt, (c[2][1] - v0) / dv])
             }
         }
     }
 }
 
-const LINEAR_HANDLES: [f64; 4] = [1.0 / 3.0, 1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
-
-fn same(a: &[f64; 4], b: &[f64; 4]) -> bool {
-    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-4)
-}
-
-/// The one curve for a piece, counting in the report where it is not exact.
-fn shared_curve(needs: &[Need], report: &mut Report, path: &str) -> FileCurve {
-    let mut changing: Vec<([f64; 4], f64, bool)> = Vec::new();
-    let mut stepped = false;
-    let mut bulge = false;
-    for n in needs {
-        match n {
-            Need::Any => {}
-            Need::Bulge => bulge = true,
-            Need::Stepped => stepped = true,
-            Need::Linear(d) => changing.push((LINEAR_HANDLES, *d, true)),
-            Need::Bezier(h, d) => changing.push((*h, *d, false)),
-        }
-    }
-    if changing.is_empty() {
-        if bulge {
+/// The curve a piece needs (`None`: any), counting in the report where it is not exact.
+fn curve_for(need: &Need, report: &mut Report, path: &str) -> Option<FileCurve> {
+    match *need {
+        Need::Any => None,
+        Need::Bulge => {
             report.add(feature::FLAT_BEZIER, path);
+            Some(FileCurve::Linear)
         }
-        return if stepped { FileCurve::Named(CurveName::Stepped) } else { FileCurve::Linear };
+        Need::Stepped => Some(FileCurve::Named(CurveName::Stepped)),
+        Need::Linear => Some(FileCurve::Linear),
+        Need::Bezier([x1, y1, x2, y2]) => {
+            if !(-1e-6..=1.0 + 1e-6).contains(&x1) || !(-1e-6..=1.0 + 1e-6).contains(&x2) {
+                report.add(feature::CURVE_CLAMPED, path);
+            }
+            Some(FileCurve::Bezier([x1.clamp(0.0, 1.0) as f32, y1 as f32, x2.clamp(0.0, 1.0) as f32, y2 as f32]))
+        }
     }
-    let exact = !stepped && !bulge && changing.iter().all(|(h, _, _)| same(h, &changing[0].0));
-    if !exact {
-        report.add(feature::CURVE_APPROXIMATED, path);
-    }
-    let Some((handles, _, linear)) = changing.iter().copied().max_by(|a, b| a.1.total_cmp(&b.1)) else {
-        return FileCurve::Linear;
-    };
-    if linear {
-        return FileCurve::Linear;
-    }
-    let [x1, y1, x2, y2] = handles;
-    if !(-1e-6..=1.0 + 1e-6).contains(&x1) || !(-1e-6..=1.0 + 1e-6).contains(&x2) {
-        report.add(feature::CURVE_CLAMPED, path);
-    }
-    FileCurve::Bezier([x1.clamp(0.0, 1.0) as f32, y1 as f32, x2.clamp(0.0, 1.0) as f32, y2 as f32])
 }
 
-/// The channels' keys as Gelenk keys at the union of their times (angles cut below 180°),
-/// one curve per key shared by every channel.
+/// A key's curves per channel as the file writes them: one `curve` where they agree, else
+/// the first as `curve` and all of them apart.
+pub(crate) fn one_or_apart(curves: Vec<FileCurve>) -> (FileCurve, Vec<FileCurve>) {
+    let first = curves.first().copied().unwrap_or_default();
+    if curves.iter().all(|c| *c == first) {
+        (first, Vec::new())
+    } else {
+        (first, curves)
+    }
+}
+
+/// The channels' keys as Gelenk keys at the union of their times (long turns cut below
+/// 180°), each with a curve per channel to the next key: exact but for flat Béziers that
+/// cannot be cut. A channel whose value does not change over a span takes the first
+/// changing one's curve (so that agreeing channels write one curve).
 pub(crate) fn build(channels: &[Channel], report: &mut Report, path: &str) -> Vec<OutKey> {
-    build_with(channels, report, path, |needs, report| shared_curve(needs, report, path))
-}
-
-/// As [`build`], but with a curve per channel at every key (exact but for flat Béziers):
-/// a channel whose value does not change over a span takes the first changing one's curve.
-pub(crate) fn build_each(
-    channels: &[Channel],
-    report: &mut Report,
-    path: &str,
-) -> Vec<(f64, Vec<f64>, Vec<FileCurve>)> {
-    let mut out = Vec::new();
-    let keys = build_with(channels, report, path, |needs, report| {
-        let own: Vec<Option<FileCurve>> = needs
-            .iter()
-            .map(|n| match n {
-                Need::Any => None,
-                n => Some(shared_curve(std::slice::from_ref(n), report, path)),
-            })
-            .collect();
-        let fallback = own.iter().flatten().next().copied().unwrap_or(FileCurve::Linear);
-        out.push(own.iter().map(|c| c.unwrap_or(fallback)).collect::<Vec<_>>());
-        fallback
-    });
-    // The last key has no span: its curves are linear.
-    keys.into_iter()
-        .enumerate()
-        .map(|(i, (time, values, _))| {
-            let curves = out.get(i).cloned().unwrap_or_else(|| vec![FileCurve::Linear; channels.len()]);
-            (time, values, curves)
-        })
-        .collect()
-}
-
-/// The union of the channels' key times with long turns cut, and per time the values and
-/// the curve that `curve` makes of each channel's need over the span to the next time.
-fn build_with(
-    channels: &[Channel],
-    report: &mut Report,
-    path: &str,
-    mut curve: impl FnMut(&[Need], &mut Report) -> FileCurve,
-) -> Vec<OutKey> {
     let mut times: Vec<f64> = channels.iter().flat_map(|c| c.keys.iter().map(|k| k.time)).collect();
     times.sort_by(f64::total_cmp);
     times.dedup_by(|a, b| (*a - *b).abs() <= 1e-9);
@@ -376,14 +320,15 @@ fn build_with(
     let mut out = Vec::with_capacity(times.len());
     for (i, &t) in times.iter().enumerate() {
         let values: Vec<f64> = channels.iter().map(|c| c.value(t)).collect();
-        let curve = match times.get(i + 1) {
+        // The last key has no span: its curves are linear.
+        let own: Vec<Option<FileCurve>> = match times.get(i + 1) {
             Some(&next) => {
-                let needs: Vec<Need> = channels.iter().map(|c| need(&c.piece(t, next), c.value(next))).collect();
-                curve(&needs, report)
+                channels.iter().map(|c| curve_for(&need(&c.piece(t, next), c.value(next)), report, path)).collect()
             }
-            None => FileCurve::Linear,
+            None => vec![None; channels.len()],
         };
-        out.push((t, values, curve));
+        let fallback = own.iter().flatten().next().copied().unwrap_or(FileCurve::Linear);
+        out.push((t, values, own.into_iter().map(|c| c.unwrap_or(fallback)).collect()));
     }
     out
 }
@@ -406,5 +351,5 @@ pub(crate) fn percent_curve(curve: Curve, t0: f64, t1: f64, report: &mut Report,
             Piece::Cubic([[t0, 0.0], [h[0].clamp(t0, t1), h[1]], [h[2].clamp(t0, t1), h[3]], [t1, 1.0]])
         }
     };
-    shared_curve(&[need(&piece, 1.0)], report, path)
+    curve_for(&need(&piece, 1.0), report, path).unwrap_or(FileCurve::Linear)
 }

@@ -55,7 +55,6 @@ pub mod feature {
     pub const PATH_ATTACHMENT: &str = "path attachment (dropped)";
     pub const SEQUENCE: &str = "attachment sequence (its setup frame shown)";
     pub const ATTACHMENT_COLOR: &str = "attachment tint colour (dropped)";
-    pub const CURVE_APPROXIMATED: &str = "curve whose values need different curves (one curve used)";
     pub const FLAT_BEZIER: &str = "Bézier on a span whose value does not change (made linear)";
     pub const CURVE_CLAMPED: &str = "Bézier handle outside its span's time (clamped)";
     pub const IK_TOO_MANY_BONES: &str = "IK constraint with more than two bones (dropped)";

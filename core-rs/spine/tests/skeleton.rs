@@ -527,7 +527,6 @@ fn report_counts_what_cannot_be_imported() {
         [(0.0, Some(0.5), Some(1.0)), (2.0, Some(1.0), Some(1.0))]
     );
     // x and y with curves of their own keep them: nothing approximated.
-    assert_eq!(r.count(feature::CURVE_APPROXIMATED), 0, "{r}");
     // The transform timeline's key at 2 s sets the animation's length.
     assert_eq!(import.file.animations[0].duration, Some(2.0));
     let text = r.to_string();
@@ -929,6 +928,47 @@ fn colour_channels_with_curves_of_their_own_pose_as_spine() {
         for (c, want) in [t, t, t, alpha].into_iter().enumerate() {
             assert!((u.color[c] as f64 - want).abs() < 1.0 / 255.0, "t channel {c} at {t}: {:?} vs {want}", u.color);
         }
+    }
+}
+
+#[test]
+fn constraint_mixes_with_curves_of_their_own_pose_as_spine() {
+    // A transform key whose rotate and x mixes have different Béziers (the other four
+    // linear), and an IK key whose mix and softness have different ones.
+    let (hr, hx) = ([0.1, 0.9, 0.3, 1.0], [0.6, 0.0, 0.9, 0.1]);
+    let (hm, hs) = ([0.2, 0.0, 0.3, 0.0], [0.1, 5.0, 0.2, 5.0]);
+    let linear = |v0: f64| [1.0 / 3.0, v0 + (1.0 - v0) / 3.0, 2.0 / 3.0, v0 + 2.0 * (1.0 - v0) / 3.0];
+    let mut t_curve: Vec<f64> = [hr, hx].concat();
+    for _ in 0..4 {
+        t_curve.extend(linear(0.0));
+    }
+    let rig = skeleton(json!({
+        "bones": [ { "name": "root" }, { "name": "a", "parent": "root", "length": 5 }, { "name": "b", "parent": "a", "x": 5, "length": 4 },
+                   { "name": "goal", "parent": "root", "x": 6, "y": 3 } ],
+        "transform": [ { "name": "t", "bones": ["goal"], "target": "root" } ],
+        "ik": [ { "name": "leg", "bones": ["a", "b"], "target": "goal" } ],
+        "animations": { "go": {
+            "transform": { "t": [ { "mixRotate": 0, "mixX": 0, "mixY": 0, "mixScaleX": 0, "mixScaleY": 0, "mixShearY": 0, "curve": t_curve },
+                                  { "time": 1 } ] },
+            "ik": { "leg": [ { "mix": 0, "softness": 0, "curve": ([hm, hs].concat()) }, { "time": 1, "mix": 1, "softness": 5 } ] }
+        } }
+    }));
+    let import = run(&rig);
+    assert!(import.report.is_empty(), "{}", import.report);
+    for t in [0.1, 0.3, 0.6, 0.9] {
+        let (_, instance) = posed(&import, Some("go"), t as f32);
+        let local = instance.local();
+        let mixes = local.transform[0];
+        let want = [bezier(0.0, 0.0, hr, 1.0, 1.0, t), bezier(0.0, 0.0, hx, 1.0, 1.0, t), t, t, t, t];
+        for (i, (got, want)) in mixes.iter().zip(want).enumerate() {
+            assert!((*got as f64 - want).abs() < TOLERANCE, "mix {i} at {t}: {mixes:?} vs {want}");
+        }
+        let ik = local.ik[0];
+        let (mix, softness) = (bezier(0.0, 0.0, hm, 1.0, 1.0, t), bezier(0.0, 0.0, hs, 1.0, 5.0, t));
+        assert!(
+            (ik.mix as f64 - mix).abs() < TOLERANCE && (ik.softness as f64 - softness).abs() < TOLERANCE,
+            "IK at {t}: {ik:?}"
+        );
     }
 }
 
