@@ -353,6 +353,11 @@ step(`timing draw lists (cargo run --profile ${profile} -p gelenk-export --examp
   ]);
   if (r.submitUsPerInstance100 !== null) {
     rows.push([
+      "draw list build + upload + submit, demo, 1 instance, native",
+      `${r.submitUsOne.toFixed(2)} µs`,
+      "median CPU time; software Vulkan here, GPU wait not counted",
+    ]);
+    rows.push([
       "draw list build + upload + submit, 100 instances, native",
       `${r.submitUsPerInstance100.toFixed(2)} µs per instance`,
       "median CPU time; software Vulkan here, GPU wait not counted",

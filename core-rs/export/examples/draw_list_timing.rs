@@ -1,12 +1,13 @@
 //! Times building the draw list of the demo character (walking, cloth and IK on): one
 //! instance, and 100 instances into one list from the runtime export (one atlas page), with
-//! the draw calls that list takes (and the editable document's, one image per slot); and,
-//! where a GPU or software Vulkan is there, the CPU time to build, upload and submit that
-//! frame (the wait for the GPU is not counted). Prints one JSON line:
+//! the draw calls that list takes (counted by the `NullBackend`; and the editable
+//! document's, one image per slot); and, where a GPU or software Vulkan is there, the CPU
+//! time to build, upload and submit the frame of one instance and of the 100 (the wait for
+//! the GPU is not counted). Prints one JSON line:
 //!
 //! ```text
 //! cargo run --profile release-native -p gelenk-export --example draw_list_timing
-//! {"buildUsOne":...,"buildUsPerInstance100":...,"drawCalls100":1,"drawCalls100Editable":1400,"submitUsPerInstance100":...}
+//! {"buildUsOne":...,"buildUsPerInstance100":...,"drawCalls100":1,"drawCalls100Editable":1400,"submitUsOne":...,"submitUsPerInstance100":...}
 //! ```
 
 use gelenk_atlas::AtlasOptions;
@@ -14,7 +15,7 @@ use gelenk_model::file::FileDocument;
 use gelenk_model::Document;
 use gelenk_pose::Instance;
 use gelenk_render::gpu::Offscreen;
-use gelenk_render::{Camera, DrawList};
+use gelenk_render::{Camera, DrawList, Frame, NullBackend, RenderBackend};
 use std::path::Path;
 use std::time::Instant;
 
@@ -75,44 +76,49 @@ fn main() {
             list.add(&runtime, instance);
         }
     }) / 100.0;
-    let draw_calls = list.batches.len();
+    let camera = Camera { center: [0.0, 200.0], pixels_per_unit: 0.5, width: 1024, height: 512 };
+    let draw_calls = |list: &DrawList| {
+        let mut null = NullBackend::default();
+        null.draw(&Frame::new(list, &camera, [0.0; 4])).expect("counting draw calls");
+        null.draw_calls
+    };
     let mut editable_list = DrawList::new();
     for instance in &crowd(&editable, 100) {
         editable_list.add(&editable, instance);
     }
-    let submit = Offscreen::new(1024, 512).ok().map(|mut offscreen| {
-        let renderer = offscreen.renderer_mut();
-        renderer.set_images(&runtime.images);
-        let target = renderer.device().create_texture(&wgpu::TextureDescriptor {
-            label: Some("timing target"),
-            size: wgpu::Extent3d { width: 1024, height: 512, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: renderer.format(),
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
-        let view = target.create_view(&wgpu::TextureViewDescriptor::default());
-        let camera = Camera { center: [0.0, 200.0], pixels_per_unit: 0.5, width: 1024, height: 512 };
-        let times = (0..21).map(|_| {
-            let start = Instant::now();
-            list.clear();
-            for instance in &hundred {
-                list.add(&runtime, instance);
-            }
-            let mut encoder = renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-            renderer.encode(&mut encoder, &view, &list, &camera, [0.0; 4]).expect("encoding a frame");
-            renderer.queue().submit([encoder.finish()]);
-            let elapsed = start.elapsed().as_secs_f64() * 1e6 / 100.0;
-            let _ = renderer.device().poll(wgpu::PollType::wait_indefinitely());
-            elapsed
-        });
-        median(times.collect())
+    let submit = Offscreen::new(camera.width, camera.height).ok().map(|mut offscreen| {
+        offscreen.renderer_mut().set_images(&runtime.images);
+        let one = crowd(&runtime, 1);
+        [one.as_slice(), &hundred].map(|instances| submit_us(&mut offscreen, &runtime, instances, &mut list, &camera))
     });
+    let [submit_one, submit_hundred] =
+        submit.map_or(["null".into(), "null".into()], |us| us.map(|us| format!("{us:.2}")));
     println!(
-        "{{\"buildUsOne\":{build_one:.2},\"buildUsPerInstance100\":{build_hundred:.2},\"drawCalls100\":{draw_calls},\"drawCalls100Editable\":{},\"submitUsPerInstance100\":{}}}",
-        editable_list.batches.len(),
-        submit.map_or("null".into(), |us| format!("{us:.2}"))
+        "{{\"buildUsOne\":{build_one:.2},\"buildUsPerInstance100\":{build_hundred:.2},\"drawCalls100\":{},\"drawCalls100Editable\":{},\"submitUsOne\":{submit_one},\"submitUsPerInstance100\":{submit_hundred}}}",
+        draw_calls(&list),
+        draw_calls(&editable_list),
     );
+}
+
+/// Median CPU microseconds per instance to build `instances`' draw list and draw it on
+/// `backend`: the upload and submit, not the wait for the GPU (outside the timing).
+fn submit_us(
+    backend: &mut Offscreen,
+    doc: &Document,
+    instances: &[Instance],
+    list: &mut DrawList,
+    camera: &Camera,
+) -> f64 {
+    let times = (0..21).map(|_| {
+        let start = Instant::now();
+        list.clear();
+        for instance in instances {
+            list.add(doc, instance);
+        }
+        backend.draw(&Frame::new(list, camera, [0.0; 4])).expect("drawing a frame");
+        let us = start.elapsed().as_secs_f64() * 1e6 / instances.len() as f64;
+        backend.read_pixels().expect("waiting for the frame");
+        us
+    });
+    median(times.collect())
 }

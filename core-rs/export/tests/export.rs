@@ -6,7 +6,7 @@ use gelenk_model::file::{FileAttachment, FileDocument};
 use gelenk_model::Document;
 use gelenk_pose::Instance;
 use gelenk_render::gpu::Offscreen;
-use gelenk_render::{Camera, DrawList};
+use gelenk_render::{Camera, DrawList, Frame, NullBackend, RenderBackend};
 use std::path::Path;
 
 fn demo() -> (FileDocument, Vec<Vec<u8>>) {
@@ -114,7 +114,10 @@ fn a_crowd_on_one_page_draws_in_one_call() {
     for i in 0..100 {
         list.add(&exported, &posed(&exported, i as f32 * 0.01));
     }
-    assert_eq!(list.batches.len(), 1);
+    let mut backend = NullBackend::default();
+    let camera = Camera { center: [0.0, 0.0], pixels_per_unit: 1.0, width: 64, height: 64 };
+    backend.draw(&Frame::new(&list, &camera, [0.0; 4])).unwrap();
+    assert_eq!(backend.draw_calls, 1);
     let mut one = DrawList::new();
     one.build(&exported, &posed(&exported, 0.0));
     assert_eq!(list.indices.len(), 100 * one.indices.len(), "every character is in the list");

@@ -28,9 +28,33 @@ pub fn setup_bounds(doc: &Document) -> Bounds {
     }
 }
 
-/// Something that can draw a draw list as seen by a camera.
+/// One frame to draw: the character's draw list, the editor's overlay over it (when
+/// given), the camera, and the premultiplied RGBA colour the target is cleared to.
+#[derive(Clone, Copy)]
+pub struct Frame<'a> {
+    pub list: &'a DrawList,
+    pub overlay: Option<&'a OverlayList>,
+    pub camera: &'a Camera,
+    pub clear: [f64; 4],
+}
+
+impl<'a> Frame<'a> {
+    pub fn new(list: &'a DrawList, camera: &'a Camera, clear: [f64; 4]) -> Self {
+        Self { list, overlay: None, camera, clear }
+    }
+
+    /// The same frame with `overlay` (when given and not empty) drawn over everything.
+    pub fn with_overlay(self, overlay: Option<&'a OverlayList>) -> Self {
+        Self { overlay: overlay.filter(|o| !o.is_empty()), ..self }
+    }
+}
+
+/// Something that draws frames: the wgpu targets in [`gpu`] (an offscreen image, a
+/// window or canvas), the browser's canvases (`gelenk-wasm`), and [`NullBackend`].
+/// Whoever builds frames (the CLI, the player, the benchmarks) is written against this.
 pub trait RenderBackend {
-    fn render(&mut self, list: &DrawList, camera: &Camera) -> Result<(), RenderError>;
+    /// Draws one frame; a backend with a screen shows it.
+    fn draw(&mut self, frame: &Frame<'_>) -> Result<(), RenderError>;
 }
 
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
@@ -47,19 +71,25 @@ pub enum RenderError {
     MissingImage(usize),
 }
 
-/// Records what it was asked to draw and draws nothing: for headless runs and tests.
+/// Counts what it is asked to draw and draws nothing: for headless runs, tests and the
+/// benchmarks' draw-call figures.
 #[derive(Debug, Default)]
 pub struct NullBackend {
+    /// Frames drawn so far.
     pub frames: usize,
+    /// The last frame's draw calls as the wgpu backend issues them: one per batch, and one
+    /// for the overlay. (A blurred batch also costs a layer's passes.)
     pub draw_calls: usize,
+    /// The last frame's triangles, overlay included.
     pub triangles: usize,
 }
 
 impl RenderBackend for NullBackend {
-    fn render(&mut self, list: &DrawList, _camera: &Camera) -> Result<(), RenderError> {
+    fn draw(&mut self, frame: &Frame<'_>) -> Result<(), RenderError> {
+        let overlay = frame.overlay.filter(|o| !o.is_empty());
         self.frames += 1;
-        self.draw_calls = list.batches.len();
-        self.triangles = list.indices.len() / 3;
+        self.draw_calls = frame.list.batches.len() + usize::from(overlay.is_some());
+        self.triangles = (frame.list.indices.len() + overlay.map_or(0, |o| o.indices.len())) / 3;
         Ok(())
     }
 }

@@ -1,6 +1,6 @@
 //! Editor overlays: bones, mesh wireframes, a weight heat map, IK targets and cloth
 //! particles, as untextured coloured triangles in world space that the backend draws over
-//! the character (see [`crate::gpu::Renderer::encode_with_overlay`]). Line widths and dot
+//! the character (see [`crate::gpu::Renderer::encode`]). Line widths and dot
 //! sizes are in screen pixels, so a list is built for one zoom (`pixels_per_unit`).
 
 use gelenk_model::{Attachment, Document, MeshAttachment, MeshVertices};

@@ -4,7 +4,7 @@
 use gelenk_model::file::FileDocument;
 use gelenk_model::{BlendMode, Document};
 use gelenk_pose::Instance;
-use gelenk_render::DrawList;
+use gelenk_render::{Camera, DrawList, Frame, NullBackend, OverlayList, OverlayOptions, RenderBackend};
 
 fn png() -> Vec<u8> {
     let mut out = Vec::new();
@@ -209,4 +209,27 @@ fn ghosts_are_tinted_premultiplied_drawn_normal_and_sharp_and_merge_like_the_mai
         (twice.vertices, twice.indices, twice.batches),
         (built_twice.vertices, built_twice.indices, built_twice.batches)
     );
+}
+
+#[test]
+fn the_null_backend_counts_a_call_per_batch_and_one_for_a_shown_overlay() {
+    let doc = doc();
+    let list = built(&doc, &Instance::new(&doc));
+    let camera = Camera { center: [0.0, 0.0], pixels_per_unit: 1.0, width: 64, height: 64 };
+    let mut backend = NullBackend::default();
+    backend.draw(&Frame::new(&list, &camera, [0.0; 4])).unwrap();
+    assert_eq!((backend.frames, backend.draw_calls, backend.triangles), (1, 2, 4), "two slots, two blend modes");
+
+    let mut overlay = OverlayList::new();
+    let bones = OverlayOptions { bones: true, ..OverlayOptions::default() };
+    overlay.build(&doc, &Instance::new(&doc), &bones, 1.0);
+    assert!(!overlay.is_empty());
+    backend.draw(&Frame::new(&list, &camera, [0.0; 4]).with_overlay(Some(&overlay))).unwrap();
+    assert_eq!((backend.frames, backend.draw_calls), (2, 3));
+    assert_eq!(backend.triangles, 4 + overlay.indices.len() / 3);
+
+    // An empty overlay is no frame's overlay: no draw call for it.
+    overlay.build(&doc, &Instance::new(&doc), &OverlayOptions::default(), 1.0);
+    backend.draw(&Frame::new(&list, &camera, [0.0; 4]).with_overlay(Some(&overlay))).unwrap();
+    assert_eq!((backend.frames, backend.draw_calls, backend.triangles), (3, 2, 4));
 }

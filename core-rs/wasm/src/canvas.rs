@@ -5,7 +5,7 @@
 use crate::gpu::{js_error, CanvasTarget, Gpu};
 use crate::{Character, Project};
 use gelenk_render::gpu::backend_name;
-use gelenk_render::{Camera, DrawList, OverlayList, OverlayOptions};
+use gelenk_render::{Camera, DrawList, Frame, OverlayList, OverlayOptions, RenderBackend};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -88,9 +88,8 @@ impl CanvasRenderer {
             self.overlay.build(doc, instance, &self.overlay_options, pixels_per_unit);
             &self.overlay
         });
-        self.target
-            .render_with_overlay(&self.list, overlay, &camera, [clear_r, clear_g, clear_b, clear_a])
-            .map_err(js_error)?;
+        let frame = Frame::new(&self.list, &camera, [clear_r, clear_g, clear_b, clear_a]).with_overlay(overlay);
+        self.target.draw(&frame).map_err(js_error)?;
         Ok(self.list.batches.len())
     }
 }

@@ -16,7 +16,7 @@
 use crate::Project;
 use gelenk_model::Document;
 use gelenk_render::gpu::{backend_name, GpuContext, ImageSet, PresentSurface, Renderer};
-use gelenk_render::{Camera, DrawList, OverlayList, RenderError};
+use gelenk_render::{Camera, Frame, RenderBackend, RenderError};
 use std::cell::{Cell, RefCell};
 use std::rc::{Rc, Weak};
 use wasm_bindgen::prelude::*;
@@ -359,17 +359,14 @@ impl CanvasTarget {
             surface.resize(width, height);
         }
     }
+}
 
-    /// Draws one frame, with the editor's overlay (when given) over it, and shows it.
-    pub(crate) fn render_with_overlay(
-        &mut self,
-        list: &DrawList,
-        overlay: Option<&OverlayList>,
-        camera: &Camera,
-        clear: [f64; 4],
-    ) -> Result<(), RenderError> {
+impl RenderBackend for CanvasTarget {
+    /// Draws one frame and shows it: on WebGPU into the canvas's surface; on WebGL2 on the
+    /// shared stage, copied into the canvas in the same task.
+    fn draw(&mut self, frame: &Frame<'_>) -> Result<(), RenderError> {
         match &mut self.output {
-            Output::Surface { surface, .. } => surface.render(&mut self.renderer, list, overlay, camera, clear),
+            Output::Surface { surface, .. } => surface.render(&mut self.renderer, frame),
             Output::Copy { context } => {
                 let Some(stage) = &self.shared.stage else {
                     return Err(RenderError::Surface("the WebGL2 stage is missing".into()));
@@ -380,6 +377,7 @@ impl CanvasTarget {
                 let (stage_width, stage_height) = stage.surface.size();
                 // The same view in the stage's top-left `width × height` pixels: shift the
                 // centre by half the extra size, in world units.
+                let camera = frame.camera;
                 let ppu = camera.pixels_per_unit;
                 let shift = |extra: u32| if ppu != 0.0 { extra as f32 / 2.0 / ppu } else { 0.0 };
                 let staged = Camera {
@@ -391,7 +389,7 @@ impl CanvasTarget {
                     width: stage_width,
                     height: stage_height,
                 };
-                stage.surface.render(&mut self.renderer, list, overlay, &staged, clear)?;
+                stage.surface.render(&mut self.renderer, &Frame { camera: &staged, ..*frame })?;
                 // Same task as the draw: the stage's drawing buffer still holds the frame.
                 let (w, h) = (f64::from(width), f64::from(height));
                 context.clear_rect(0.0, 0.0, w, h);

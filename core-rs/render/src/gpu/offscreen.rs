@@ -1,5 +1,5 @@
 use super::Renderer;
-use crate::{encode_png, setup_bounds, Camera, DrawList, OverlayList, RenderError};
+use crate::{encode_png, setup_bounds, Camera, DrawList, Frame, OverlayList, RenderBackend, RenderError};
 use gelenk_model::Document;
 use gelenk_pose::Instance;
 
@@ -91,36 +91,23 @@ impl Offscreen {
         camera: &Camera,
         clear: [f64; 4],
     ) -> Result<Vec<u8>, RenderError> {
+        self.draw(&Frame::new(list, camera, clear).with_overlay(overlay))?;
+        self.read_pixels()
+    }
+
+    /// Waits for the last [`draw`](RenderBackend::draw) and returns its pixels:
+    /// premultiplied RGBA8, rows top to bottom.
+    pub fn read_pixels(&mut self) -> Result<Vec<u8>, RenderError> {
         let (width, height) = self.size();
-        let device = self.renderer.device().clone();
-        let view = self.target.create_view(&wgpu::TextureViewDescriptor::default());
-        let row = width * 4;
-        let padded_row = padded_row(width);
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        self.renderer.encode_with_overlay(&mut encoder, &view, list, overlay, camera, clear)?;
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.target,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded_row),
-                    rows_per_image: Some(height),
-                },
-            },
-            self.target.size(),
-        );
-        self.renderer.queue().submit([encoder.finish()]);
+        let (row, padded_row) = (width * 4, padded_row(width));
         let (sender, receiver) = std::sync::mpsc::channel();
         self.readback.map_async(wgpu::MapMode::Read, .., move |result| {
             let _ = sender.send(result);
         });
-        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| RenderError::Readback(e.to_string()))?;
+        self.renderer
+            .device()
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
         receiver
             .recv()
             .map_err(|e| RenderError::Readback(e.to_string()))?
@@ -134,8 +121,36 @@ impl Offscreen {
             pixels
         });
         self.readback.unmap();
-        let pixels = copied.map_err(|e| RenderError::Readback(e.to_string()))?;
-        Ok(pixels)
+        copied.map_err(|e| RenderError::Readback(e.to_string()))
+    }
+}
+
+impl RenderBackend for Offscreen {
+    /// Draws into the offscreen image and queues its copy for [`Offscreen::read_pixels`].
+    fn draw(&mut self, frame: &Frame<'_>) -> Result<(), RenderError> {
+        let height = self.target.height();
+        let view = self.target.create_view(&wgpu::TextureViewDescriptor::default());
+        let mut encoder = self.renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        self.renderer.encode(&mut encoder, &view, frame)?;
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.target,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row(self.target.width())),
+                    rows_per_image: Some(height),
+                },
+            },
+            self.target.size(),
+        );
+        self.renderer.queue().submit([encoder.finish()]);
+        Ok(())
     }
 }
 

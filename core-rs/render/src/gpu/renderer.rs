@@ -1,4 +1,4 @@
-use crate::{Batch, BlendMode, Camera, DrawList, OverlayList, OverlayVertex, RenderError, Vertex};
+use crate::{Batch, BlendMode, Camera, DrawList, Frame, OverlayVertex, RenderError, Vertex};
 use gelenk_model::ImageAsset;
 use wgpu::util::DeviceExt;
 
@@ -450,31 +450,18 @@ impl Renderer {
         ImageSet { textures, groups }
     }
 
-    /// Records the passes that clear `target` to `clear` (premultiplied) and draw `list`.
-    /// `target` must have the format the renderer was built for and one sample; the
-    /// camera's size should be the target's.
+    /// Records the passes that clear `target` to the frame's clear colour and draw its
+    /// list, then its overlay (when given and not empty) over everything, blurred slots
+    /// included, in the same pass: one more pipeline, no more passes. `target` must have
+    /// the format the renderer was built for and one sample; the camera's size should be
+    /// the target's.
     pub fn encode(
         &mut self,
         encoder: &mut wgpu::CommandEncoder,
         target: &wgpu::TextureView,
-        list: &DrawList,
-        camera: &Camera,
-        clear: [f64; 4],
+        frame: &Frame<'_>,
     ) -> Result<(), RenderError> {
-        self.encode_with_overlay(encoder, target, list, None, camera, clear)
-    }
-
-    /// [`Renderer::encode`], then `overlay` (when given and not empty) over everything,
-    /// blurred slots included, in the same pass: one more pipeline, no more passes.
-    pub fn encode_with_overlay(
-        &mut self,
-        encoder: &mut wgpu::CommandEncoder,
-        target: &wgpu::TextureView,
-        list: &DrawList,
-        overlay: Option<&OverlayList>,
-        camera: &Camera,
-        clear: [f64; 4],
-    ) -> Result<(), RenderError> {
+        let Frame { list, overlay, camera, clear } = *frame;
         if let Some(b) = list.batches.iter().find(|b| b.image >= self.target.images.len()) {
             return Err(RenderError::MissingImage(b.image));
         }

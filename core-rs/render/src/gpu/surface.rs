@@ -1,5 +1,5 @@
 use super::{ImageSet, Renderer};
-use crate::{Camera, DrawList, OverlayList, RenderError};
+use crate::{Frame, RenderBackend, RenderError};
 use gelenk_model::ImageAsset;
 
 /// One instance, adapter, device and queue for any number of targets (every canvas of a
@@ -154,19 +154,12 @@ impl PresentSurface {
         }
     }
 
-    /// Draws one frame with `renderer` (and `overlay` over it, when given) and presents
-    /// it. A frame the surface cannot give (occluded, timed out) is skipped; an outdated
-    /// surface is reconfigured for the next frame.
-    pub fn render(
-        &mut self,
-        renderer: &mut Renderer,
-        list: &DrawList,
-        overlay: Option<&OverlayList>,
-        camera: &Camera,
-        clear: [f64; 4],
-    ) -> Result<(), RenderError> {
-        let frame = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => frame,
+    /// Draws `frame` with `renderer` and presents it. A frame the surface cannot give
+    /// (occluded, timed out) is skipped; an outdated surface is reconfigured for the next
+    /// frame.
+    pub fn render(&mut self, renderer: &mut Renderer, frame: &Frame<'_>) -> Result<(), RenderError> {
+        let texture = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(texture) | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => texture,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
                 self.surface.configure(&self.device, &self.config);
                 return Ok(());
@@ -176,13 +169,13 @@ impl PresentSurface {
                 return Err(RenderError::Surface("the surface failed validation".into()))
             }
         };
-        let view = frame
+        let view = texture
             .texture
             .create_view(&wgpu::TextureViewDescriptor { format: Some(self.view_format), ..Default::default() });
         let mut encoder = renderer.device().create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-        renderer.encode_with_overlay(&mut encoder, &view, list, overlay, camera, clear)?;
+        renderer.encode(&mut encoder, &view, frame)?;
         renderer.queue().submit([encoder.finish()]);
-        renderer.queue().present(frame);
+        renderer.queue().present(texture);
         Ok(())
     }
 }
@@ -237,20 +230,11 @@ impl SurfaceRenderer {
     pub fn resize(&mut self, width: u32, height: u32) {
         self.target.resize(width, height);
     }
+}
 
+impl RenderBackend for SurfaceRenderer {
     /// Draws one frame and presents it (see [`PresentSurface::render`]).
-    pub fn render(&mut self, list: &DrawList, camera: &Camera, clear: [f64; 4]) -> Result<(), RenderError> {
-        self.target.render(&mut self.renderer, list, None, camera, clear)
-    }
-
-    /// [`SurfaceRenderer::render`] with the editor's overlay (when given) over the frame.
-    pub fn render_with_overlay(
-        &mut self,
-        list: &DrawList,
-        overlay: Option<&OverlayList>,
-        camera: &Camera,
-        clear: [f64; 4],
-    ) -> Result<(), RenderError> {
-        self.target.render(&mut self.renderer, list, overlay, camera, clear)
+    fn draw(&mut self, frame: &Frame<'_>) -> Result<(), RenderError> {
+        self.target.render(&mut self.renderer, frame)
     }
 }
