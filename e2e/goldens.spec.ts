@@ -2,13 +2,19 @@
 // Chromium, on WebGPU (SwiftShader) and on the WebGL2 fallback (ANGLE on SwiftShader), with
 // exactly the native camera and size, match the native expected.png (llvmpipe, Vulkan).
 //
+// The overlay cases (overlays-on, overlays-off) give the overlays in browser.json: the
+// layers of `setOverlays` and the bones (by name) of `setSelection`, `setHover` and
+// `setWeightBone`, which web/editor/goldens.html sets before it draws.
+//
 // Tolerance: a pixel is off when a channel differs by more than CHANNEL (of 255); at most
 // SHARE of a case's pixels may be off. GPU rasterisation (coverage at triangle edges, MSAA
-// resolve) and filtering round differently between SwiftShader and llvmpipe.
-import { readdirSync, readFileSync } from "node:fs";
+// resolve) and filtering round differently between SwiftShader and llvmpipe. A failing
+// case attaches its actual image and a diff (red: off).
+import { readdirSync, readFileSync, writeFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
 import { expect, test } from "@playwright/test";
 import { PNG } from "pngjs";
+import { channelDiff } from "./support";
 
 const CHANNEL = 24;
 const SHARE = 0.005;
@@ -22,6 +28,11 @@ interface BrowserCase {
   center: [number, number];
   pixelsPerUnit: number;
   clear: [number, number, number, number];
+  /** The overlay cases only: the layers on, and bones by name. */
+  overlays?: ("bones" | "meshes" | "ik" | "cloth")[];
+  selection?: string[];
+  hover?: string | null;
+  weightBone?: string | null;
 }
 
 declare global {
@@ -66,22 +77,22 @@ test("browser goldens match the native images", async ({ page }, info) => {
     const actual = Buffer.from(result.pixels, "base64");
     const expected = PNG.sync.read(readFileSync(`${goldens}${name}/expected.png`));
     expect([expected.width, expected.height]).toEqual([spec.width, spec.height]);
-    expect(actual.length).toBe(expected.data.length);
-    let off = 0;
-    let worst = 0;
-    for (let i = 0; i < actual.length; i += 4) {
-      let diff = 0;
-      for (let c = 0; c < 4; c++) diff = Math.max(diff, Math.abs(actual[i + c] - expected.data[i + c]));
-      worst = Math.max(worst, diff);
-      if (diff > CHANNEL) off++;
-    }
+    const { off, worst, image } = channelDiff(actual, expected, CHANNEL);
     const share = off / (spec.width * spec.height);
     report.push(`${name}: ${(share * 100).toFixed(3)}% off by more than ${CHANNEL}, worst ${worst}`);
     if (share > SHARE) {
       failures.push(`${name}: ${(share * 100).toFixed(2)}% of pixels off by more than ${CHANNEL}`);
       const png = new PNG({ width: spec.width, height: spec.height });
       actual.copy(png.data);
-      await info.attach(`${name}-actual.png`, { body: PNG.sync.write(png), contentType: "image/png" });
+      // Kept in the test's output folder (test-results/) and listed with the failure.
+      for (const [suffix, picture] of [
+        ["actual", png],
+        ["diff", image],
+      ] as const) {
+        const path = info.outputPath(`${name}-${suffix}.png`);
+        writeFileSync(path, PNG.sync.write(picture));
+        await info.attach(`${name}-${suffix}.png`, { path, contentType: "image/png" });
+      }
     }
   }
   console.log(`${backend}:\n  ${report.join("\n  ")}`);

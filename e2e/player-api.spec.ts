@@ -311,16 +311,31 @@ test("a 404 and a corrupt file each give an error event, draw nothing and throw 
     } catch (error) {
       truncated = error instanceof Error ? error.message : String(error);
     }
+    // A whole file whose first image's compressed pixels are garbage: its PNG header reads,
+    // the browser cannot decode it.
+    const broken = bytes.slice();
+    const idat = broken.findIndex((_, i) => String.fromCharCode(...broken.subarray(i, i + 4)) === "IDAT");
+    broken.fill(0x55, idat + 4, idat + 68);
+    let undecodable = "";
+    try {
+      await Player.create(canvas, { data: broken });
+    } catch (error) {
+      undecodable = error instanceof Error ? error.message : String(error);
+    }
     return {
       missing: await missingError,
       notGelenk: await notGelenkError,
       truncated,
+      undecodable,
       players: [missing.player, notGelenk.player].map((p) => p === undefined),
     };
   });
   expect(result.missing).toBe("could not load ../../demo/missing.gelenk: HTTP 404");
   expect(result.notGelenk).toMatch(/^\.\/style\.css is not a playable \.gelenk file: /);
   expect(result.truncated).toMatch(/^the data is not a playable \.gelenk file: /);
+  expect(result.undecodable).toMatch(
+    /^the data is not a playable \.gelenk file: image '[^']+' is not a PNG the browser can decode$/,
+  );
   expect(result.players).toEqual([true, true]);
   // Nothing drawn: inside its border, the failed element is its white background.
   const empty = await shot(page, "#missing");

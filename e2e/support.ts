@@ -48,6 +48,41 @@ export function differingPixels(a: PNG, b: PNG): number {
   return count;
 }
 
+/** How `channelDiff` found two images to differ. */
+export interface ChannelDiff {
+  /** Pixels where some channel differs by more than the tolerance. */
+  off: number;
+  /** The largest difference in any channel of any pixel (0–255). */
+  worst: number;
+  /** Red where a pixel is off; elsewhere the expected image, grey and dimmed. */
+  image: PNG;
+}
+
+/**
+ * Compares RGBA8 pixels (`actual`, rows top to bottom) with a PNG of the same size,
+ * channel by channel, alpha included: a pixel is off when a channel differs by more than
+ * `channel` (of 255).
+ */
+export function channelDiff(actual: Uint8Array, expected: PNG, channel: number): ChannelDiff {
+  expect(actual.length).toBe(expected.data.length);
+  const image = new PNG({ width: expected.width, height: expected.height });
+  let off = 0;
+  let worst = 0;
+  for (let i = 0; i < actual.length; i += 4) {
+    let diff = 0;
+    for (let c = 0; c < 4; c++) diff = Math.max(diff, Math.abs(actual[i + c] - expected.data[i + c]));
+    worst = Math.max(worst, diff);
+    if (diff > channel) {
+      off++;
+      image.data.set([255, 0, 0, 255], i);
+    } else {
+      const grey = Math.round((expected.data[i] + expected.data[i + 1] + expected.data[i + 2]) / 6);
+      image.data.set([grey, grey, grey, 255], i);
+    }
+  }
+  return { off, worst, image };
+}
+
 /** Clicks Undo and waits until the change shows. */
 export async function undoStep(page: Page): Promise<void> {
   await page.locator("#undo").click();

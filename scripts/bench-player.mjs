@@ -30,9 +30,13 @@ function sizeRows(root) {
     readdirSync(dir)
       .filter((f) => f.endsWith(".js") && !other.has(f))
       .map((f) => readFileSync(join(dir, f)));
+  // The core's browser entry and what it imports: all but the Node entry.
+  const coreJs = join(root, "web", "core", "dist");
   const playerJs = [
     ...js(join(root, "web", "player", "dist")),
-    ...["index.js", "bindings.js"].map((f) => readFileSync(join(root, "web", "core", "dist", f))),
+    ...readdirSync(coreJs)
+      .filter((f) => f.endsWith(".js") && f !== "node.js")
+      .map((f) => readFileSync(join(coreJs, f))),
   ];
   const rows = [];
   for (const [flavor, label] of [

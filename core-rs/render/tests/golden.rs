@@ -444,6 +444,59 @@ fn pixel_at(pixels: &[u8], (width, _): (u32, u32), [x, y]: [f32; 2]) -> [u8; 3] 
     [pixels[i], pixels[i + 1], pixels[i + 2]]
 }
 
+const OVERLAY_CLEAR: [f64; 4] = [0.17, 0.18, 0.22, 1.0];
+
+/// Editor overlays by bone name, as `browser.json` gives them to the browser's
+/// `CanvasRenderer` (`setOverlays`, `setSelection`, `setHover`, `setWeightBone`).
+struct Overlays {
+    bones: bool,
+    meshes: bool,
+    ik: bool,
+    cloth: bool,
+    selected: &'static [&'static str],
+    hover: Option<&'static str>,
+    weights: Option<&'static str>,
+}
+
+/// `overlays-on`: every layer, two selected bones, a hovered one and the left forearm's
+/// weights.
+const OVERLAYS_ON: Overlays = Overlays {
+    bones: true,
+    meshes: true,
+    ik: true,
+    cloth: true,
+    selected: &["upper_arm_left", "forearm_left"],
+    hover: Some("thigh_right"),
+    weights: Some("forearm_left"),
+};
+
+/// `overlays-off`: none.
+const OVERLAYS_OFF: Overlays =
+    Overlays { bones: false, meshes: false, ik: false, cloth: false, selected: &[], hover: None, weights: None };
+
+impl Overlays {
+    fn options(&self, doc: &Document) -> OverlayOptions {
+        let bone = |name: &str| doc.bone_index(name).unwrap_or_else(|| panic!("the demo has a bone '{name}'"));
+        OverlayOptions {
+            bones: self.bones,
+            meshes: self.meshes,
+            weights: self.weights.map(bone),
+            ik: self.ik,
+            cloth: self.cloth,
+            selected: self.selected.iter().copied().map(bone).collect(),
+            hover: self.hover.map(bone),
+        }
+    }
+
+    /// The layers on, by the names `browser.json` gives them.
+    fn layers(&self) -> Vec<&'static str> {
+        [(self.bones, "bones"), (self.meshes, "meshes"), (self.ik, "ik"), (self.cloth, "cloth")]
+            .into_iter()
+            .filter_map(|(on, name)| on.then_some(name))
+            .collect()
+    }
+}
+
 /// The demo at walk 0.25 with every overlay on (a selected and a hovered bone, the left
 /// forearm's weights) and with none; checks what must hold in either and compares both
 /// with the goldens `overlays-on` and `overlays-off` (`variant`: another backend).
@@ -455,25 +508,18 @@ fn overlays_on_and_off_with(offscreen: &mut Offscreen, variant: &str) {
     instance.set_time(0.25);
     instance.update(&doc);
     let bone = |name: &str| doc.bone_index(name).unwrap_or_else(|| panic!("the demo has a bone '{name}'"));
-    let options = OverlayOptions {
-        bones: true,
-        meshes: true,
-        weights: Some(bone("forearm_left")),
-        ik: true,
-        cloth: true,
-        selected: vec![bone("upper_arm_left"), bone("forearm_left")],
-        hover: Some(bone("thigh_right")),
-    };
+    let options = OVERLAYS_ON.options(&doc);
     let (width, height) = OVERLAY_SIZE;
     offscreen.renderer_mut().set_images(&doc.images);
     let camera = Camera::fit(&gelenk_render::setup_bounds(&doc), width, height, width.min(height) as f32 * 0.08);
     let mut list = DrawList::new();
     list.build(&doc, &instance);
-    let background = [0.17, 0.18, 0.22, 1.0];
+    let background = OVERLAY_CLEAR;
     let mut overlay = OverlayList::new();
     overlay.build(&doc, &instance, &options, camera.pixels_per_unit);
     let on = offscreen.render_with_overlay(&list, Some(&overlay), &camera, background).expect("rendering");
-    overlay.build(&doc, &instance, &OverlayOptions::default(), camera.pixels_per_unit);
+    assert_eq!(OVERLAYS_OFF.options(&doc), OverlayOptions::default(), "off: nothing on");
+    overlay.build(&doc, &instance, &OVERLAYS_OFF.options(&doc), camera.pixels_per_unit);
     assert!(overlay.is_empty(), "no layer on: nothing to draw");
     let off = offscreen.render_with_overlay(&list, Some(&overlay), &camera, background).expect("rendering");
     assert!(off == offscreen.render(&list, &camera, background).expect("rendering"), "an empty overlay draws nothing");
@@ -563,7 +609,8 @@ fn multisampling_smooths_triangle_edges() {
 // The same cases in the browser (e2e/goldens.spec.ts renders them on WebGPU and WebGL2).
 
 /// A case as the browser renders it: the document (a packed `.gelenk`, its path from the
-/// repository's root), the pose and exactly the camera the native test uses.
+/// repository's root), the pose, exactly the camera the native test uses and, for the
+/// overlay cases, the overlays.
 struct BrowserCase {
     case: &'static str,
     /// `Some((animation, time))` for the demo's cases (they read `public/demo/hero.gelenk`);
@@ -573,15 +620,33 @@ struct BrowserCase {
     /// Centre and zoom; `None`: fitted to the setup pose as `render_png` does.
     view: Option<([f32; 2], f32)>,
     clear: [f64; 4],
+    /// `Some`: drawn with these overlays as `CanvasRenderer::render` draws them.
+    overlays: Option<&'static Overlays>,
 }
 
 const DEMO_CLEAR: [f64; 4] = [0.93, 0.94, 0.96, 1.0];
 
 fn browser_cases() -> Vec<BrowserCase> {
     let grey = |v: f32| [f64::from(v), f64::from(v), f64::from(v), 1.0];
-    let case = |case, size, view, clear| BrowserCase { case, demo: None, size, view: Some(view), clear };
-    let demo =
-        |case, time| BrowserCase { case, demo: Some(("walk", time)), size: (256, 320), view: None, clear: DEMO_CLEAR };
+    let case =
+        |case, size, view, clear| BrowserCase { case, demo: None, size, view: Some(view), clear, overlays: None };
+    let demo = |case, time| BrowserCase {
+        case,
+        demo: Some(("walk", time)),
+        size: (256, 320),
+        view: None,
+        clear: DEMO_CLEAR,
+        overlays: None,
+    };
+    // As `overlays_on_and_off_with` draws them.
+    let overlays = |case, overlays| BrowserCase {
+        case,
+        demo: Some(("walk", 0.25)),
+        size: OVERLAY_SIZE,
+        view: None,
+        clear: OVERLAY_CLEAR,
+        overlays: Some(overlays),
+    };
     vec![
         case("blend-modes", BLEND_SIZE, ([0.0, 0.0], 1.0), BLACK),
         case("blur-zero", BLEND_SIZE, ([0.0, 0.0], 1.0), BLACK),
@@ -593,6 +658,8 @@ fn browser_cases() -> Vec<BrowserCase> {
         demo("demo-walk-0", 0.0),
         demo("demo-walk-0.25", 0.25),
         demo("demo-walk-0.5", 0.5),
+        overlays("overlays-on", &OVERLAYS_ON),
+        overlays("overlays-off", &OVERLAYS_OFF),
     ]
 }
 
@@ -639,7 +706,7 @@ fn browser_cases_are_current() {
         let list = |values: &[serde_json::Value]| {
             format!("[{}]", values.iter().map(|v| json(v.clone())).collect::<Vec<_>>().join(", "))
         };
-        let fields = [
+        let mut fields = vec![
             ("document", json(document.clone().into())),
             ("animation", json(c.demo.map(|d| d.0).into())),
             ("time", json(c.demo.map_or(0.0, |d| d.1).into())),
@@ -649,6 +716,17 @@ fn browser_cases_are_current() {
             ("pixelsPerUnit", json(pixels_per_unit.into())),
             ("clear", list(&c.clear.map(serde_json::Value::from))),
         ];
+        // The overlay cases: the arguments of `setOverlays` (the layers on), `setSelection`,
+        // `setHover` and `setWeightBone`, bones by name.
+        if let Some(o) = c.overlays {
+            let names = |names: &[&str]| list(&names.iter().map(|&n| serde_json::Value::from(n)).collect::<Vec<_>>());
+            fields.extend([
+                ("overlays", names(&o.layers())),
+                ("selection", names(o.selected)),
+                ("hover", json(o.hover.into())),
+                ("weightBone", json(o.weights.into())),
+            ]);
+        }
         let body: Vec<String> = fields.iter().map(|(key, value)| format!("  \"{key}\": {value}")).collect();
         let spec = format!("{{\n{}\n}}\n", body.join(",\n"));
         let mut files = vec![("browser.json", spec.into_bytes())];
@@ -663,7 +741,21 @@ fn browser_cases_are_current() {
         }
         if !updating() {
             let mut offscreen = Offscreen::new(width, height).expect(NEEDS_GPU);
-            let pixels = render_with(&mut offscreen, &doc, &instance, center, pixels_per_unit, c.clear);
+            let pixels = match c.overlays {
+                None => render_with(&mut offscreen, &doc, &instance, center, pixels_per_unit, c.clear),
+                // As the browser's `CanvasRenderer::render`: the overlay only when a layer is on.
+                Some(o) => {
+                    offscreen.renderer_mut().set_images(&doc.images);
+                    let mut list = DrawList::new();
+                    list.build(&doc, &instance);
+                    let options = o.options(&doc);
+                    let mut overlay = OverlayList::new();
+                    overlay.build(&doc, &instance, &options, pixels_per_unit);
+                    let overlay = (!options.is_empty()).then_some(&overlay);
+                    let camera = Camera { center, pixels_per_unit, width, height };
+                    offscreen.render_with_overlay(&list, overlay, &camera, c.clear).expect("rendering")
+                }
+            };
             check_golden(c.case, "-browser", c.size, &pixels);
         }
     }

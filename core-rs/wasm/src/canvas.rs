@@ -52,10 +52,11 @@ impl CanvasRenderer {
     }
 
     /// Uses the project's images (uploaded once per GPU and shared by every renderer of
-    /// the same project); call once per project before rendering it.
+    /// the same project); call once per project before rendering it. Throws when an image
+    /// the browser must decode has not been handed over (`Project.undecodedImages`).
     #[wasm_bindgen(js_name = setProject)]
-    pub fn set_project(&mut self, project: &Project) {
-        self.target.set_project(project);
+    pub fn set_project(&mut self, project: &Project) -> Result<(), JsError> {
+        self.target.set_project(project)
     }
 
     /// Resizes the drawing buffer (device pixels); a no-op when the size is unchanged.

@@ -301,7 +301,7 @@ impl Editor {
 
     /// The current document as a new project (shares it: no copy).
     pub fn project(&self) -> Project {
-        Project { doc: Rc::clone(self.session.document()) }
+        Project::of(Rc::clone(self.session.document()))
     }
 
     /// Points an existing project at the current document, so every holder of the

@@ -124,7 +124,10 @@ pub(crate) struct Shared {
 impl Shared {
     /// The project's images for renderers of `format`: uploaded on first use, then
     /// shared while any renderer holds them.
-    pub(crate) fn images(&self, doc: &Rc<Document>, format: wgpu::TextureFormat) -> Rc<SharedImages> {
+    /// Images the browser decoded are copied in from their bitmaps; one without its bitmap
+    /// is an error.
+    pub(crate) fn images(&self, project: &Project, format: wgpu::TextureFormat) -> Result<Rc<SharedImages>, JsError> {
+        let doc = &project.doc;
         let mut cache = self.images.borrow_mut();
         // A Weak keeps its allocation, so a live entry's pointer cannot belong to a newer
         // document: pointer equality is identity.
@@ -133,13 +136,42 @@ impl Shared {
             .find(|c| c.format == format && Weak::ptr_eq(&c.doc, &Rc::downgrade(doc)))
             .and_then(|c| c.images.upgrade());
         if let Some(images) = found {
-            return images;
+            return Ok(images);
         }
         cache.retain(|c| c.images.strong_count() > 0 && c.doc.strong_count() > 0);
         let mut context = self.context.borrow_mut();
         // Release what finished GPU work still holds before allocating more (GL backend).
         let _ = context.device().poll(wgpu::PollType::Poll);
         let set = context.upload_images(format, &doc.images);
+        // The bitmaps are premultiplied. WebGPU converts to what the copy asks for; WebGL
+        // takes an ImageBitmap as it is (its unpack flags do not apply), and wgpu refuses
+        // to ask it for premultiplication.
+        let premultiplied_alpha = context.backend() == wgpu::Backend::BrowserWebGpu;
+        for (index, image) in doc.images.iter().enumerate().filter(|(_, image)| !image.is_decoded()) {
+            let (Some(bitmap), Some(texture)) = (project.bitmap(index), set.texture(index)) else {
+                set.destroy();
+                return Err(JsError::new(&format!(
+                    "image '{}' has no pixels yet: decode the project's images first (decodeImages in @gelenk/core)",
+                    image.name
+                )));
+            };
+            context.queue().copy_external_image_to_texture(
+                &wgpu::CopyExternalImageSourceInfo {
+                    source: wgpu::ExternalImageSource::ImageBitmap(bitmap),
+                    origin: wgpu::Origin2d::ZERO,
+                    flip_y: false,
+                },
+                wgpu::CopyExternalImageDestInfo {
+                    texture,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                    color_space: wgpu::PredefinedColorSpace::Srgb,
+                    premultiplied_alpha,
+                },
+                texture.size(),
+            );
+        }
         let device = context.device().clone();
         drop(context);
         let live = &self.live;
@@ -148,7 +180,7 @@ impl Shared {
         live.texture_bytes.set(live.texture_bytes.get() + set.bytes() as f64);
         let images = Rc::new(SharedImages { set, device, live: Rc::clone(live) });
         cache.push(CachedImages { doc: Rc::downgrade(doc), format, images: Rc::downgrade(&images) });
-        images
+        Ok(images)
     }
 }
 
@@ -342,10 +374,11 @@ impl CanvasTarget {
 
     /// Draws the project's images, uploaded once per device and shared by every
     /// renderer of the same project.
-    pub(crate) fn set_project(&mut self, project: &Project) {
-        let images = self.shared.images(&project.doc, self.renderer.format());
+    pub(crate) fn set_project(&mut self, project: &Project) -> Result<(), JsError> {
+        let images = self.shared.images(project, self.renderer.format())?;
         self.renderer.use_images(&images.set);
         self.images = Some(images);
+        Ok(())
     }
 
     pub(crate) fn size(&self) -> (u32, u32) {

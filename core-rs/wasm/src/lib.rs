@@ -15,6 +15,8 @@ mod edit;
 mod export;
 #[cfg(target_arch = "wasm32")]
 mod gpu;
+#[cfg(target_arch = "wasm32")]
+mod images;
 #[cfg(feature = "editor")]
 mod mesh;
 #[cfg(feature = "editor")]
@@ -49,6 +51,9 @@ fn names<T>(items: &[T], name: impl Fn(&T) -> &String) -> Vec<String> {
 #[wasm_bindgen]
 pub struct Project {
     doc: Rc<Document>,
+    /// The player's builds: the images the browser decoded (see `undecodedImages`).
+    #[cfg(target_arch = "wasm32")]
+    bitmaps: std::cell::RefCell<Vec<Option<web_sys::ImageBitmap>>>,
 }
 
 #[wasm_bindgen]
@@ -56,7 +61,28 @@ impl Project {
     /// Reads a `.gelenk` file; a bad file throws an Error whose message names the problem.
     pub fn load(bytes: &[u8]) -> Result<Project, JsError> {
         let doc = Document::load(bytes).map_err(|e| JsError::new(&e.to_string()))?;
-        Ok(Self { doc: Rc::new(doc) })
+        Ok(Self::of(Rc::new(doc)))
+    }
+
+    /// The images whose pixels this build leaves to the browser (the player's builds do not
+    /// decode PNGs): decode each (`imagePng`) and hand it over with `setImageBitmap`
+    /// before a renderer draws the project (web/core's `decodeImages` does it). Empty in
+    /// the editor's builds.
+    #[wasm_bindgen(js_name = undecodedImages)]
+    pub fn undecoded_images(&self) -> Vec<u32> {
+        (0u32..).zip(&self.doc.images).filter(|(_, image)| !image.is_decoded()).map(|(i, _)| i).collect()
+    }
+
+    /// The PNG of image `index`, as stored in the file.
+    #[wasm_bindgen(js_name = imagePng)]
+    pub fn image_png(&self, index: usize) -> Option<Vec<u8>> {
+        self.doc.images.get(index).map(|image| image.png.clone())
+    }
+
+    /// The name of image `index`.
+    #[wasm_bindgen(js_name = imageName)]
+    pub fn image_name(&self, index: usize) -> Option<String> {
+        self.doc.images.get(index).map(|image| image.name.clone())
     }
 
     #[wasm_bindgen(getter)]
@@ -145,6 +171,14 @@ impl Project {
 }
 
 impl Project {
+    pub(crate) fn of(doc: Rc<Document>) -> Self {
+        Self {
+            #[cfg(target_arch = "wasm32")]
+            bitmaps: std::cell::RefCell::new(vec![None; doc.images.len()]),
+            doc,
+        }
+    }
+
     pub fn document(&self) -> &Document {
         &self.doc
     }

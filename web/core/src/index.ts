@@ -2,6 +2,7 @@
 import type { Build, Core, EditorApi, EditorCore, Flavor, Gpu, PlayerApi } from "./bindings.js";
 
 export * from "./bindings.js";
+export { decodeImages } from "./images.js";
 
 /** True when the browser offers a WebGPU adapter (the default build needs one). */
 export async function hasWebGpu(): Promise<boolean> {

@@ -1,5 +1,5 @@
 // Loading files: one Project per file shared by the players of a page (per wasm build).
-import type { Core, Project } from "@gelenk/core";
+import { type Core, decodeImages, type Project } from "@gelenk/core";
 import { toError } from "./events.js";
 
 /** A loaded project shared by the players of one file, freed with its last player. */
@@ -31,11 +31,20 @@ export function acquireProject(
   if (!shared) {
     const load = async () => {
       const bytes = data ?? (await fetchBytes(src));
+      let project: Project;
       try {
-        return core.wasm.Project.load(bytes);
+        project = core.wasm.Project.load(bytes);
       } catch (error) {
         throw new Error(`${src ?? "the data"} is not a playable .gelenk file: ${toError(error).message}`);
       }
+      // The browser decodes the images, once for every player of the file.
+      try {
+        await decodeImages(project);
+      } catch (error) {
+        project.free();
+        throw new Error(`${src ?? "the data"} is not a playable .gelenk file: ${toError(error).message}`);
+      }
+      return project;
     };
     const entry: SharedProject = { project: load(), users: 0 };
     // A failed load is forgotten at once, so that the next player tries again.

@@ -136,6 +136,11 @@ impl ImageSet {
         self.textures.is_empty()
     }
 
+    /// The texture of image `index`.
+    pub fn texture(&self, index: usize) -> Option<&wgpu::Texture> {
+        self.textures.get(index)
+    }
+
     /// Bytes of texture memory.
     pub fn bytes(&self) -> u64 {
         self.textures.iter().map(|t| u64::from(t.width()) * u64::from(t.height()) * 4).sum()
@@ -414,27 +419,31 @@ impl Renderer {
     }
 
     /// Uploads a document's images (premultiplied RGBA8) for any renderer that shares
-    /// this one's pipelines.
+    /// this one's pipelines. An image without pixels gets a texture of its size to be
+    /// filled by a copy ([`ImageSet::texture`]; the browser decodes it in the player).
     pub fn upload_images(&self, images: &[ImageAsset]) -> ImageSet {
         let mut textures = Vec::with_capacity(images.len());
         let groups = images
             .iter()
             .map(|image| {
-                let texture = self.device.create_texture_with_data(
-                    &self.queue,
-                    &wgpu::TextureDescriptor {
-                        label: Some(&image.name),
-                        size: wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
-                        mip_level_count: 1,
-                        sample_count: 1,
-                        dimension: wgpu::TextureDimension::D2,
-                        format: wgpu::TextureFormat::Rgba8Unorm,
-                        usage: wgpu::TextureUsages::TEXTURE_BINDING,
-                        view_formats: &[],
-                    },
-                    wgpu::util::TextureDataOrder::LayerMajor,
-                    &image.premultiplied_rgba,
-                );
+                let mut desc = wgpu::TextureDescriptor {
+                    label: Some(&image.name),
+                    size: wgpu::Extent3d { width: image.width, height: image.height, depth_or_array_layers: 1 },
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format: wgpu::TextureFormat::Rgba8Unorm,
+                    usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                    view_formats: &[],
+                };
+                let texture = if image.is_decoded() {
+                    let data = wgpu::util::TextureDataOrder::LayerMajor;
+                    self.device.create_texture_with_data(&self.queue, &desc, data, &image.premultiplied_rgba)
+                } else {
+                    // Filled by the page from the browser's decoding (a copy of an external image).
+                    desc.usage |= wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::RENDER_ATTACHMENT;
+                    self.device.create_texture(&desc)
+                };
                 let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
                 textures.push(texture);
                 self.device.create_bind_group(&wgpu::BindGroupDescriptor {
