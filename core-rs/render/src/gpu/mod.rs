@@ -12,7 +12,7 @@ mod surface;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{render_png, Offscreen};
-pub use renderer::{msaa_samples, ImageSet, Renderer};
+pub use renderer::{msaa_samples, FrameStats, ImageSet, Renderer};
 pub use surface::{GpuContext, PresentSurface, SurfaceRenderer};
 
 /// Opens the device. Everything we draw fits WebGL2's limits, so ask for no more: the

@@ -26,6 +26,23 @@ pub fn msaa_samples(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> u32
     }
 }
 
+/// What one [`Renderer::encode`] recorded and allocated, from [`Renderer::last_frame`]:
+/// for tests and the bench (what blurred slots and resizes cost on the GPU).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct FrameStats {
+    /// Blur layers the frame drew into: one per blurred batch that reaches the target
+    /// (none for sharp slots, blurs too narrow to show, under 0.2 pixels of
+    /// sigma, or blurred slots outside the target).
+    pub blur_layers: usize,
+    /// Render passes recorded: the frame's own and, per blur layer, three more (the
+    /// slot into its layer, the horizontal and the vertical pass).
+    pub passes: usize,
+    /// GPU textures created for the frame (the multisampled target, blur layers and
+    /// their scratch texture; images are uploaded apart): 0 unless the target's size
+    /// changed or the frame blurs more slots than any before it at this size.
+    pub textures_created: usize,
+}
+
 /// The pipelines and textures for drawing draw lists on one device.
 ///
 /// A frame is one render pass over the target (multisampled, resolved into the target,
@@ -71,6 +88,8 @@ struct PerTarget {
     blur: BlurTargets,
     /// Scratch, per batch of the frame: how it is drawn.
     plan: Vec<Plan>,
+    /// What the last frame recorded and allocated.
+    stats: FrameStats,
 }
 
 impl PerTarget {
@@ -97,6 +116,7 @@ impl PerTarget {
             msaa: None,
             blur: BlurTargets::default(),
             plan: Vec::new(),
+            stats: FrameStats::default(),
         }
     }
 }
@@ -407,6 +427,12 @@ impl Renderer {
         self.sample_count
     }
 
+    /// What the last successful [`encode`](Self::encode) recorded and allocated (all
+    /// zero before the first).
+    pub fn last_frame(&self) -> FrameStats {
+        self.target.stats
+    }
+
     /// Uploads a document's images (premultiplied RGBA8), replacing earlier ones.
     pub fn set_images(&mut self, images: &[ImageAsset]) {
         self.target.images = self.upload_images(images).groups;
@@ -476,6 +502,7 @@ impl Renderer {
         }
         let extent = target.texture().size();
         let (width, height) = (extent.width, extent.height);
+        self.target.stats = FrameStats { passes: 1, ..FrameStats::default() };
         self.queue.write_buffer(&self.target.view_buffer, 0, bytemuck::cast_slice(&camera.clip_transform()));
         self.target.vertices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.vertices));
         self.target.indices.write(&self.device, &self.queue, bytemuck::cast_slice(&list.indices));
@@ -563,7 +590,11 @@ impl Renderer {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         });
-        self.target.msaa = Some(texture.create_view(&wgpu::TextureViewDescriptor::default()));
+        self.target.stats.textures_created += 1;
+        let old = self.target.msaa.replace(texture.create_view(&wgpu::TextureViewDescriptor::default()));
+        if let Some(old) = old {
+            old.texture().destroy();
+        }
     }
 
     /// Plans every batch and records the layer, horizontal and vertical passes of the
@@ -578,6 +609,7 @@ impl Renderer {
     ) {
         self.target.plan.clear();
         self.target.blur.fit(width, height);
+        let created_before = self.target.blur.created;
         let mut used = 0;
         for batch in &list.batches {
             let sigma = batch.blur * camera.pixels_per_unit.abs() / 2.0;
@@ -609,6 +641,7 @@ impl Renderer {
             self.queue.write_buffer(&layer.params_v, 0, bytemuck::cast_slice(&params([0.0, 1.0])));
             {
                 let mut pass = begin_layer_pass(encoder, &layer.view, "blur layer");
+                self.target.stats.passes += 1;
                 if let (Some(vertices), Some(indices)) = (&self.target.vertices.buffer, &self.target.indices.buffer) {
                     pass.set_pipeline(&self.layer_pipeline);
                     pass.set_bind_group(0, &self.target.view_group, &[]);
@@ -621,6 +654,7 @@ impl Renderer {
             }
             for (target, group, rect) in [(&tmp, &layer.h_group, across), (&layer.view, &layer.v_group, whole)] {
                 let mut pass = begin_layer_pass(encoder, target, "blur");
+                self.target.stats.passes += 1;
                 pass.set_pipeline(&self.blur_pipeline);
                 pass.set_bind_group(0, group, &[]);
                 pass.set_scissor_rect(rect.x, rect.y, rect.width, rect.height);
@@ -629,6 +663,8 @@ impl Renderer {
             self.target.plan.push(Plan::Blurred { layer: used, rect: whole });
             used += 1;
         }
+        self.target.stats.blur_layers = used;
+        self.target.stats.textures_created += self.target.blur.created - created_before;
     }
 }
 
@@ -687,6 +723,8 @@ struct BlurTargets {
     size: (u32, u32),
     tmp: Option<wgpu::TextureView>,
     layers: Vec<BlurLayer>,
+    /// Textures created so far, for [`FrameStats::textures_created`].
+    created: usize,
 }
 
 struct BlurLayer {
@@ -713,16 +751,19 @@ impl BlurTargets {
         }
     }
 
-    /// Drops every layer when the target's size changed; they are rebuilt on demand.
+    /// Frees every layer when the target's size changed (at once: on the web wgpu would
+    /// leave them to the garbage collector); they are rebuilt on demand.
     fn fit(&mut self, width: u32, height: u32) {
         if self.size != (width, height) {
+            self.destroy();
             self.size = (width, height);
             self.tmp = None;
             self.layers.clear();
         }
     }
 
-    fn texture(&self, device: &wgpu::Device, label: &str) -> wgpu::TextureView {
+    fn texture(&mut self, device: &wgpu::Device, label: &str) -> wgpu::TextureView {
+        self.created += 1;
         device
             .create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
