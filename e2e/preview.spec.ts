@@ -92,6 +92,64 @@ test("the layered mode raises the right hand while the body walks", async ({ pag
   for (const bone of LEG_BONES) expect(distance(walk[bone], layered[bone])).toBeLessThan(0.01);
 });
 
+/** The preset buttons shown pressed (their labels). */
+const pressedPresets = (page: Page) =>
+  page.getByRole("group", { name: "Presets" }).locator('button[aria-pressed="true"]');
+
+/** Sets a range input as a drag would (input events). */
+async function slide(page: Page, name: string, value: string): Promise<void> {
+  await page.getByRole("slider", { name }).evaluate((input: HTMLInputElement, v) => {
+    input.value = v;
+    input.dispatchEvent(new Event("input", { bubbles: true }));
+  }, value);
+}
+
+test("a preset shows pressed exactly while the layers are that preset's", async ({ page }) => {
+  await openEditor(page);
+  await pause(page);
+  const status = page.locator("#status");
+  await expect(pressedPresets(page)).toHaveText(["Walk"]);
+  await preset(page, "Walk + wave (layered)");
+  await expect(pressedPresets(page)).toHaveText(["Walk + wave (layered)"]);
+  // Layer 1 removed by hand: what plays is the walk alone, Walk's set-up.
+  await page.getByRole("button", { name: "Remove layer 1" }).click();
+  await expect(pressedPresets(page)).toHaveText(["Walk"]);
+  await expect(status).toHaveText(/preview: Walk$/);
+  // Layer 0 plays run: no preset is that; walk again: Walk.
+  const layer0 = page.getByRole("combobox", { name: "Layer 0 plays" });
+  await layer0.selectOption("run");
+  await expect(pressedPresets(page)).toHaveCount(0);
+  await expect(status).toHaveText(/preview: custom mix$/);
+  await layer0.selectOption("walk");
+  await expect(pressedPresets(page)).toHaveText(["Walk"]);
+  // A weight of 0.5 is no preset; 1 again is.
+  await slide(page, "Layer 0 weight", "0.5");
+  await expect(pressedPresets(page)).toHaveCount(0);
+  await slide(page, "Layer 0 weight", "1");
+  await expect(pressedPresets(page)).toHaveText(["Walk"]);
+  // The blend preset stays pressed while its parameter moves (that is not the layers);
+  // a crossfade of layer 0 to the walk makes it Walk.
+  await preset(page, "Walk ↔ run (blend)");
+  await expect(pressedPresets(page)).toHaveText(["Walk ↔ run (blend)"]);
+  await slide(page, "speed", "0.5");
+  await expect(pressedPresets(page)).toHaveText(["Walk ↔ run (blend)"]);
+  await page.getByRole("spinbutton", { name: "Mix duration (s)" }).fill("0");
+  await page.getByRole("combobox", { name: "Next animation" }).selectOption("walk");
+  await page.getByRole("button", { name: "Switch", exact: true }).click();
+  await expect(pressedPresets(page)).toHaveText(["Walk"]);
+  // Layered, then its mask bone renamed: the mask is dropped, the wave plays on the whole
+  // body, and no preset is pressed (the layered one cannot even be chosen now).
+  await preset(page, "Walk + wave (layered)");
+  await page.locator(".tree-row[data-bone-id]", { hasText: "upper_arm_right" }).first().click();
+  await page.locator("#inspector-name").fill("arm_right");
+  await page.locator("#inspector-name").press("Enter");
+  await expect(page.locator("#mixer-mask-1")).toHaveText("Mask: all bones");
+  await expect(
+    page.getByRole("group", { name: "Presets" }).getByRole("button", { name: "Walk + wave (layered)" }),
+  ).toBeDisabled();
+  await expect(pressedPresets(page)).toHaveCount(0);
+});
+
 test("the blend mode's speed slider moves the legs from walk to run", async ({ page }) => {
   await openEditor(page);
   await pause(page);

@@ -438,3 +438,85 @@ test("animate mode: the gizmo keys, box select, scale keys, play range and speed
   expect(await events()).toContain("clap");
   expect(errors).toEqual([]);
 });
+
+/**
+ * The bar's controls (and, while keys are selected, the key row's) as laid out: each
+ * visible control's box, the row's box, and whether the row scrolls sideways.
+ */
+const rowLayout = (page: Page, selector: string) =>
+  page.evaluate((selector) => {
+    const row = document.querySelector<HTMLElement>(selector);
+    if (!row) throw new Error(`no ${selector}`);
+    const box = (e: Element) => {
+      const r = e.getBoundingClientRect();
+      return { left: r.left, right: r.right, top: r.top, bottom: r.bottom };
+    };
+    const elements = [
+      ...row.querySelectorAll<HTMLElement>("button, input, select, label, .frame-total, .key-count"),
+    ].filter((e) => e.getClientRects().length > 0);
+    const controls = elements.map((e) => ({ id: e.id || e.textContent || e.tagName, ...box(e) }));
+    // Each control scrolled into view lies wholly inside the row: nothing is out of reach.
+    const unreachable = elements.flatMap((e, i) => {
+      e.scrollIntoView({ block: "nearest", inline: "nearest" });
+      const [r, b] = [box(e), box(row)];
+      return r.left >= b.left - 0.5 && r.right <= b.right + 0.5 ? [] : [controls[i]?.id];
+    });
+    row.scrollLeft = 0;
+    return { row: box(row), controls, unreachable, scrolls: row.scrollWidth > row.clientWidth };
+  }, selector);
+
+/**
+ * One row: every control's middle within 3 px of the first's (a label is shorter than a
+ * button, both centred), none overlapping the next, all inside the row.
+ */
+function expectOneRow(layout: Awaited<ReturnType<typeof rowLayout>>) {
+  const { row, controls } = layout;
+  expect(controls.length).toBeGreaterThan(3);
+  const middle = (c: { top: number; bottom: number }) => (c.top + c.bottom) / 2;
+  const first = controls[0] ? middle(controls[0]) : 0;
+  for (const c of controls) {
+    expect(Math.abs(middle(c) - first), `${c.id} on the first line`).toBeLessThanOrEqual(3);
+    expect(c.top, `${c.id} inside the row`).toBeGreaterThanOrEqual(row.top - 0.5);
+    expect(c.bottom, `${c.id} inside the row`).toBeLessThanOrEqual(row.bottom + 0.5);
+  }
+  const tallest = Math.max(...controls.map((c) => c.bottom - c.top));
+  expect(row.bottom - row.top).toBeLessThan(2 * tallest);
+  for (let i = 1; i < controls.length; i++) {
+    const [a, b] = [controls[i - 1], controls[i]];
+    if (a && b) expect(b.left, `${b.id} after ${a.id}`).toBeGreaterThanOrEqual(a.right - 0.5);
+  }
+  expect(layout.unreachable).toEqual([]);
+}
+
+test("the timeline bar stays one row at 960 px wide (keys selected too); at 1280 px it needs no scrolling", async ({
+  page,
+}, info) => {
+  await page.setViewportSize({ width: 960, height: 700 });
+  const errors = await openEditor(page);
+  await page.locator("#animate-toggle").click();
+  await expect(page.locator("#timeline-panel")).toBeVisible();
+  expectOneRow(await rowLayout(page, ".timeline-bar"));
+  // The transport and the frame come first and are seen without scrolling.
+  const bar = await rowLayout(page, ".timeline-bar");
+  for (const id of ["frame-prev", "timeline-play", "frame-next", "timeline-frame"]) {
+    const c = bar.controls.find((x) => x.id === id);
+    expect(c?.right ?? Infinity, id).toBeLessThanOrEqual(bar.row.right);
+  }
+  await page.screenshot({ path: `${dir(info)}/bar-960.png` });
+  // Two keys selected: the key inspector is a row of its own, one line too.
+  const hipKeys = page.locator('.key[data-bone="hip"][data-property="all"]');
+  await hipKeys.nth(0).click();
+  await hipKeys.nth(1).click({ modifiers: ["Shift"] });
+  await expect(page.locator("#key-count")).toHaveText(/keys$/);
+  expectOneRow(await rowLayout(page, ".timeline-bar"));
+  expectOneRow(await rowLayout(page, "#key-inspector"));
+  await page.screenshot({ path: `${dir(info)}/bar-960-keys.png` });
+
+  await page.setViewportSize({ width: 1280, height: 700 });
+  const wide = await rowLayout(page, ".timeline-bar");
+  expectOneRow(wide);
+  expect(wide.scrolls).toBe(false);
+  expectOneRow(await rowLayout(page, "#key-inspector"));
+  await page.screenshot({ path: `${dir(info)}/bar-1280-keys.png` });
+  expect(errors).toEqual([]);
+});

@@ -1,6 +1,7 @@
 // What the mixer panel does to the character's mixer, without any DOM: a list of layers
 // (each an animation or blend space with a weight, a bone mask and an additive flag), the
-// blend-space parameters, and crossfades on layer 0. The demo's set-ups are presets.
+// blend-space parameters, and crossfades on layer 0. The demo's set-ups are presets; the
+// preset shown is whichever the layers match now, however they got so (none: a custom mix).
 // Every layer the panel does not use is reset, so nothing is left behind.
 import type { Character, Project } from "@gelenk/core";
 
@@ -114,6 +115,31 @@ function defaultLayer(source?: string): MixerLayer {
   return { source, weight: 1, additive: false, mask: [], recursive: true };
 }
 
+/** The layers a preset plays. */
+function presetLayers(preset: Preset, n: PreviewNames): MixerLayer[] {
+  switch (preset) {
+    case "walk":
+      return [defaultLayer(n.walk)];
+    case "layered":
+      return [defaultLayer(n.walk), { ...defaultLayer(n.wave), mask: [n.maskBone] }];
+    case "blend":
+      return [defaultLayer(n.blendSpace)];
+  }
+}
+
+/** Whether two layers play the same (without a mask, recursive does not matter). */
+function sameLayer(a: Readonly<MixerLayer>, b: Readonly<MixerLayer>): boolean {
+  const masks = new Set(a.mask);
+  return (
+    a.source === b.source &&
+    a.weight === b.weight &&
+    a.additive === b.additive &&
+    masks.size === new Set(b.mask).size &&
+    b.mask.every((bone) => masks.has(bone)) &&
+    (a.mask.length === 0 || a.recursive === b.recursive)
+  );
+}
+
 /** Drives the character's layers from the panel's list. */
 export class PreviewMixer {
   private list: MixerLayer[] = [defaultLayer()];
@@ -123,7 +149,6 @@ export class PreviewMixer {
   private used = 0;
   private readonly parameters = new Map<string, number>();
   private mixSeconds = 0.3;
-  private presetShown: Preset | undefined;
   private readonly reapplied: (() => void)[] = [];
 
   constructor(
@@ -139,9 +164,24 @@ export class PreviewMixer {
     }
   }
 
-  /** The preset the layers still match, or "custom" once they were changed. */
+  /**
+   * The preset whose layers these are now (chosen, or edited back into it by hand), or
+   * "custom" when they match none (a preset's parameter values do not count).
+   */
   get mode(): Preset | "custom" {
-    return this.presetShown ?? "custom";
+    const available = availablePresets(this.project, this.names);
+    const match = PRESETS.find(({ preset }) => {
+      const layers = presetLayers(preset, this.names);
+      return (
+        available.has(preset) &&
+        layers.length === this.list.length &&
+        layers.every((layer, i) => {
+          const own = this.list[i];
+          return own !== undefined && sameLayer(own, layer);
+        })
+      );
+    });
+    return match?.preset ?? "custom";
   }
 
   get layers(): readonly Readonly<MixerLayer>[] {
@@ -175,28 +215,17 @@ export class PreviewMixer {
 
   /** Replaces the layers with one of the demo's set-ups, at once (a paused preview shows it). */
   preset(preset: Preset): void {
-    const n = this.names;
-    switch (preset) {
-      case "walk":
-        this.list = [defaultLayer(n.walk)];
-        break;
-      case "layered":
-        this.list = [defaultLayer(n.walk), { ...defaultLayer(n.wave), mask: [n.maskBone] }];
-        break;
-      case "blend":
-        this.list = [defaultLayer(n.blendSpace)];
-        if (!this.parameters.has(n.parameter)) this.parameters.set(n.parameter, 0);
-        break;
-    }
+    this.list = presetLayers(preset, this.names);
+    const parameter = this.names.parameter;
+    if (preset === "blend" && !this.parameters.has(parameter)) this.parameters.set(parameter, 0);
     this.apply();
-    this.presetShown = preset;
   }
 
   /** Adds an empty layer on top; returns its index (undefined at the panel's limit). */
   addLayer(): number | undefined {
     if (this.list.length >= MAX_PANEL_LAYERS) return undefined;
     this.list.push(defaultLayer());
-    this.edited();
+    this.apply();
     return this.list.length - 1;
   }
 
@@ -206,7 +235,7 @@ export class PreviewMixer {
     this.list.splice(index, 1);
     // The layers above moved: play them again on their new layer numbers.
     this.playing.length = index;
-    this.edited();
+    this.apply();
   }
 
   /** Plays `source` on a layer (crossfading over `mix` seconds); undefined stops it. */
@@ -214,7 +243,7 @@ export class PreviewMixer {
     const layer = this.list[index];
     if (!layer) return;
     layer.source = source;
-    this.edited(index, mix);
+    this.apply(index, mix);
   }
 
   /** Layer 0 fades to `animation` over the mix duration. */
@@ -227,7 +256,6 @@ export class PreviewMixer {
     if (!layer || !Number.isFinite(weight)) return;
     layer.weight = clamp(weight, 0, 1);
     this.target.setLayerWeight(index, layer.weight);
-    this.presetShown = undefined;
   }
 
   setAdditive(index: number, additive: boolean): void {
@@ -235,7 +263,6 @@ export class PreviewMixer {
     if (!layer) return;
     layer.additive = additive;
     this.target.setLayerAdditive(index, additive);
-    this.presetShown = undefined;
   }
 
   /** Restricts a layer to `bones` (and, when recursive, their descendants); [] clears it. */
@@ -245,7 +272,6 @@ export class PreviewMixer {
     this.target.setLayerMask(index, bones, recursive);
     layer.mask = [...bones];
     layer.recursive = recursive;
-    this.presetShown = undefined;
   }
 
   /**
@@ -258,29 +284,18 @@ export class PreviewMixer {
     const names = [...this.project.animationNames(), ...this.project.blendSpaceNames()];
     const animations = new Set(names);
     const bones = new Set(this.project.boneNames());
-    let dropped = false;
     this.list.forEach((layer, i) => {
-      if (layer.source !== undefined && !animations.has(layer.source)) {
-        layer.source = i === 0 ? names[0] : undefined;
-        dropped = true;
-      }
+      if (layer.source !== undefined && !animations.has(layer.source)) layer.source = i === 0 ? names[0] : undefined;
       layer.mask = layer.mask.filter((b) => bones.has(b));
     });
     this.playing = [];
-    const preset = this.presetShown;
     this.apply();
-    this.presetShown = dropped ? undefined : preset;
     for (const listener of this.reapplied) listener();
   }
 
   /** Calls `listener` after every `reapply` (the document's names may have changed). */
   onReapply(listener: () => void): void {
     this.reapplied.push(listener);
-  }
-
-  private edited(index?: number, mix = 0): void {
-    this.apply(index, mix);
-    this.presetShown = undefined;
   }
 
   /** Puts the list on the character; `index` crossfades over `mix` (the others cut). */

@@ -1,8 +1,8 @@
-// The key inspector (in the timeline's bar while keys are selected): the curve of the span
-// after the selected keys (linear, stepped, ease in-out = smoothstep, ease in, ease out as
-// Bézier presets; a Bézier set elsewhere shows as "Custom") and, for one selected key, its
-// value (an offset from the setup pose: degrees for rotate and shear, units for translate,
-// a factor for scale). Each change is one undo step.
+// The key inspector (a row under the timeline's bar while keys are selected): the curve
+// of the span after the selected keys (linear, stepped, ease in-out = smoothstep, ease
+// in, ease out as Bézier presets; a Bézier set elsewhere shows as "Custom") and, for one
+// selected key, its value (an offset from the setup pose: degrees for rotate and shear,
+// units for translate, a factor for scale). Each change is one undo step.
 import { el } from "../dom.js";
 import { numberField } from "../number-field.js";
 import type { EditSession } from "../session.js";

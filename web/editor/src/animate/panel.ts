@@ -1,9 +1,10 @@
 // The timeline panel under the viewport (shown in animate mode): the Animations list on
-// the left; on the right a bar (frame stepping, play, the frame, loop, auto-key, Key, copy
-// and paste, speed and play range, events, the key inspector) over the dopesheet. The
-// keyboard: K keys the selected
-// bones, `,` and `.` step a frame, Delete removes the selected keys, Ctrl/Cmd+C copies
-// them, Ctrl/Cmd+V pastes at the playhead, Shift+Ctrl/Cmd+V pastes mirrored.
+// the left, with the playback speed, the play range and events under it; on the right a
+// bar of one row (frame stepping, play, the frame, loop, auto-key, Key, copy and paste;
+// it scrolls sideways where the panel is narrower), the key inspector's row while keys
+// are selected, and the dopesheet. The keyboard: K keys the selected bones, `,` and `.`
+// step a frame, Delete removes the selected keys, Ctrl/Cmd+C copies them, Ctrl/Cmd+V
+// pastes at the playhead, Shift+Ctrl/Cmd+V pastes mirrored.
 import "./animate.css";
 import { el } from "../dom.js";
 import { shortcut, typing } from "../keys.js";
@@ -30,6 +31,22 @@ export interface TimelineOptions extends AnimateModeOptions {
   status: StatusSink;
   /** The bones selected in the viewport and the tree (by index into session.bones()). */
   selection(): readonly number[];
+}
+
+/**
+ * A one-row bar wider than its panel scrolls sideways: by its scrollbar, a sideways wheel
+ * or touchpad, and (over it) the plain wheel too.
+ */
+function scrollsSideways(row: HTMLElement): void {
+  row.addEventListener(
+    "wheel",
+    (event) => {
+      if (event.ctrlKey || event.deltaX !== 0 || row.scrollWidth <= row.clientWidth) return;
+      event.preventDefault();
+      row.scrollLeft += event.deltaY;
+    },
+    { passive: false },
+  );
 }
 
 export const FRAME_BACK_KEY = ",";
@@ -168,7 +185,7 @@ export function createTimeline(root: HTMLElement, options: TimelineOptions): Ani
     button("frame-prev", "◀", `Previous frame (${FRAME_BACK_KEY})`, () => step(-1)),
     play,
     button("frame-next", "▶", `Next frame (${FRAME_NEXT_KEY})`, () => step(1)),
-    el("label", { class: "field-label", for: frame.id }, "Frame"),
+    el("label", { class: "field-label frame-label", for: frame.id }, "Frame"),
     frame,
     total,
     loop,
@@ -183,7 +200,7 @@ export function createTimeline(root: HTMLElement, options: TimelineOptions): Ani
       () => paste(true),
     ),
   );
-  // Playback settings and events under the Animations list (the bar stays one or two lines).
+  // Playback settings and events under the Animations list (the bar stays one line).
   side.append(
     el(
       "div",
@@ -207,8 +224,10 @@ export function createTimeline(root: HTMLElement, options: TimelineOptions): Ani
       ),
     ),
   );
-  createKeyInspector(bar, session, mode);
+  // The key inspector is a row of its own under the bar (shown while keys are selected).
+  createKeyInspector(main, session, mode);
   createDopesheet(main, session, mode);
+  for (const row of main.querySelectorAll<HTMLElement>(".timeline-bar, .key-inspector")) scrollsSideways(row);
 
   const selectedBones = () => options.selection().flatMap((i) => session.bones()[i] ?? []);
   const report = (r: { message?: string; error?: boolean }) => {
