@@ -4,7 +4,9 @@
 //
 // The overlay cases (overlays-on, overlays-off) give the overlays in browser.json: the
 // layers of `setOverlays` and the bones (by name) of `setSelection`, `setHover` and
-// `setWeightBone`, which web/editor/goldens.html sets before it draws.
+// `setWeightBone`, which web/editor/goldens.html sets before it draws. The ghosts case
+// gives its onion-skin ghosts (`ghosts`: a time of the same animation and a tint each),
+// which the page draws under the character through `CanvasRenderer.addGhost`.
 //
 // Tolerance: a pixel is off when a channel differs by more than CHANNEL (of 255); at most
 // SHARE of a case's pixels may be off. GPU rasterisation (coverage at triangle edges, MSAA
@@ -33,6 +35,10 @@ interface BrowserCase {
   selection?: string[];
   hover?: string | null;
   weightBone?: string | null;
+  /** `setAnimation`'s looping, for the character and its ghosts; absent: true. */
+  looping?: boolean;
+  /** The ghosts case only: onion-skin ghosts (the same animation at `time`), under the character. */
+  ghosts?: { time: number; tint: [number, number, number, number] }[];
 }
 
 declare global {

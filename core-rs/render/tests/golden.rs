@@ -613,9 +613,14 @@ fn multisampling_smooths_triangle_edges() {
 /// overlay cases, the overlays.
 struct BrowserCase {
     case: &'static str,
-    /// `Some((animation, time))` for the demo's cases (they read `public/demo/hero.gelenk`);
-    /// `None`: the case's `input.json` with its generated images, packed into `input.gelenk`.
-    demo: Option<(&'static str, f32)>,
+    /// `true`: the demo's cases (they read `public/demo/hero.gelenk`); `false`: the case's
+    /// `input.json` with its generated images, packed into `input.gelenk`.
+    demo: bool,
+    /// `Some((animation, time, looping))`: the pose; `None`: the setup pose.
+    pose: Option<(&'static str, f32, bool)>,
+    /// Onion-skin ghosts (same animation as `pose`, at their times), drawn under the
+    /// character as `CanvasRenderer::render` draws those of `addGhost`.
+    ghosts: &'static [Ghost],
     size: (u32, u32),
     /// Centre and zoom; `None`: fitted to the setup pose as `render_png` does.
     view: Option<([f32; 2], f32)>,
@@ -628,11 +633,21 @@ const DEMO_CLEAR: [f64; 4] = [0.93, 0.94, 0.96, 1.0];
 
 fn browser_cases() -> Vec<BrowserCase> {
     let grey = |v: f32| [f64::from(v), f64::from(v), f64::from(v), 1.0];
-    let case =
-        |case, size, view, clear| BrowserCase { case, demo: None, size, view: Some(view), clear, overlays: None };
+    let case = |case, size, view, clear| BrowserCase {
+        case,
+        demo: false,
+        pose: None,
+        ghosts: &[],
+        size,
+        view: Some(view),
+        clear,
+        overlays: None,
+    };
     let demo = |case, time| BrowserCase {
         case,
-        demo: Some(("walk", time)),
+        demo: true,
+        pose: Some(("walk", time, true)),
+        ghosts: &[],
         size: (256, 320),
         view: None,
         clear: DEMO_CLEAR,
@@ -641,7 +656,9 @@ fn browser_cases() -> Vec<BrowserCase> {
     // As `overlays_on_and_off_with` draws them.
     let overlays = |case, overlays| BrowserCase {
         case,
-        demo: Some(("walk", 0.25)),
+        demo: true,
+        pose: Some(("walk", 0.25, true)),
+        ghosts: &[],
         size: OVERLAY_SIZE,
         view: None,
         clear: OVERLAY_CLEAR,
@@ -660,6 +677,12 @@ fn browser_cases() -> Vec<BrowserCase> {
         demo("demo-walk-0.5", 0.5),
         overlays("overlays-on", &OVERLAYS_ON),
         overlays("overlays-off", &OVERLAYS_OFF),
+        // As `tinted_ghosts_under_the_character` draws them.
+        BrowserCase {
+            pose: Some((GHOST_ANIMATION, GHOST_CHARACTER_TIME, false)),
+            ghosts: &GHOSTS,
+            ..case("ghosts", GHOST_SIZE, ([0.0, 0.0], 1.0), grey(GHOST_CLEAR))
+        },
     ]
 }
 
@@ -681,20 +704,18 @@ fn browser_cases_are_current() {
     for c in browser_cases() {
         let dir = case_dir(c.case);
         let (document, packed) = match c.demo {
-            Some(_) => ("public/demo/hero.gelenk".to_string(), None),
-            None => (format!("core-rs/render/tests/golden/{}/input.gelenk", c.case), Some(packed_case(c.case))),
+            true => ("public/demo/hero.gelenk".to_string(), None),
+            false => (format!("core-rs/render/tests/golden/{}/input.gelenk", c.case), Some(packed_case(c.case))),
         };
         let bytes = match &packed {
             Some(packed) => packed.clone(),
             None => std::fs::read(manifest().join("../..").join(&document)).expect("the demo file"),
         };
         let doc = Document::load(&bytes).expect("the packed document loads");
-        let mut instance = Instance::new(&doc);
-        if let Some((animation, time)) = c.demo {
-            assert!(instance.set_animation(&doc, Some(animation), true));
-            instance.set_time(time);
-            instance.update(&doc);
-        }
+        let instance = match c.pose {
+            Some((animation, time, looping)) => posed(&doc, animation, time, looping),
+            None => Instance::new(&doc),
+        };
         let (width, height) = c.size;
         let (center, pixels_per_unit) = c.view.unwrap_or_else(|| {
             let fit = Camera::fit(&gelenk_render::setup_bounds(&doc), width, height, width.min(height) as f32 * 0.08);
@@ -708,14 +729,33 @@ fn browser_cases_are_current() {
         };
         let mut fields = vec![
             ("document", json(document.clone().into())),
-            ("animation", json(c.demo.map(|d| d.0).into())),
-            ("time", json(c.demo.map_or(0.0, |d| d.1).into())),
+            ("animation", json(c.pose.map(|p| p.0).into())),
+            ("time", json(c.pose.map_or(0.0, |p| p.1).into())),
             ("width", json(width.into())),
             ("height", json(height.into())),
             ("center", list(&center.map(serde_json::Value::from))),
             ("pixelsPerUnit", json(pixels_per_unit.into())),
             ("clear", list(&c.clear.map(serde_json::Value::from))),
         ];
+        // `setAnimation`'s looping, written only where it is off (the browser's default: on).
+        if c.pose.is_some_and(|p| !p.2) {
+            fields.push(("looping", json(false.into())));
+        }
+        // The ghosts case: each ghost's time and tint, the arguments of `addGhost`.
+        if !c.ghosts.is_empty() {
+            let ghosts: Vec<String> = c
+                .ghosts
+                .iter()
+                .map(|g| {
+                    format!(
+                        "{{ \"time\": {}, \"tint\": {} }}",
+                        json(g.time.into()),
+                        list(&g.tint.map(serde_json::Value::from))
+                    )
+                })
+                .collect();
+            fields.push(("ghosts", format!("[{}]", ghosts.join(", "))));
+        }
         // The overlay cases: the arguments of `setOverlays` (the layers on), `setSelection`,
         // `setHover` and `setWeightBone`, bones by name.
         if let Some(o) = c.overlays {
@@ -740,22 +780,26 @@ fn browser_cases_are_current() {
             }
         }
         if !updating() {
+            // As the browser's `CanvasRenderer::render`: the ghosts (of `addGhost`, in order),
+            // then the character, and the overlay only when a layer is on.
             let mut offscreen = Offscreen::new(width, height).expect(NEEDS_GPU);
-            let pixels = match c.overlays {
-                None => render_with(&mut offscreen, &doc, &instance, center, pixels_per_unit, c.clear),
-                // As the browser's `CanvasRenderer::render`: the overlay only when a layer is on.
-                Some(o) => {
-                    offscreen.renderer_mut().set_images(&doc.images);
-                    let mut list = DrawList::new();
-                    list.build(&doc, &instance);
-                    let options = o.options(&doc);
-                    let mut overlay = OverlayList::new();
-                    overlay.build(&doc, &instance, &options, pixels_per_unit);
-                    let overlay = (!options.is_empty()).then_some(&overlay);
-                    let camera = Camera { center, pixels_per_unit, width, height };
-                    offscreen.render_with_overlay(&list, overlay, &camera, c.clear).expect("rendering")
-                }
-            };
+            offscreen.renderer_mut().set_images(&doc.images);
+            let mut ghosts = DrawList::new();
+            for g in c.ghosts {
+                let (animation, _, looping) = c.pose.expect("ghosts pose the case's animation");
+                ghosts.add_ghost(&doc, &posed(&doc, animation, g.time, looping), g.tint);
+            }
+            let mut list = DrawList::new();
+            list.append(&ghosts);
+            list.add(&doc, &instance);
+            let options = c.overlays.map(|o| o.options(&doc)).unwrap_or_default();
+            let mut overlay = OverlayList::new();
+            let overlay = (!options.is_empty()).then(|| {
+                overlay.build(&doc, &instance, &options, pixels_per_unit);
+                &overlay
+            });
+            let camera = Camera { center, pixels_per_unit, width, height };
+            let pixels = offscreen.render_with_overlay(&list, overlay, &camera, c.clear).expect("rendering");
             check_golden(c.case, "-browser", c.size, &pixels);
         }
     }
@@ -767,35 +811,43 @@ fn browser_cases_are_current() {
 
 const GHOST_SIZE: (u32, u32) = (128, 64);
 const GHOST_CLEAR: f32 = 0.1;
+const GHOST_ANIMATION: &str = "slide";
+/// The character's time; the ghosts are at theirs.
+const GHOST_CHARACTER_TIME: f32 = 0.5;
+
+/// An onion-skin ghost: the pose at `time`, its colours multiplied by the straight RGBA
+/// `tint` (`DrawList::add_ghost`, the browser's `CanvasRenderer.addGhost`).
+struct Ghost {
+    time: f32,
+    tint: [f32; 4],
+}
+
+/// A red ghost of the start and a green ghost of the end, in the order drawn.
+const GHOSTS: [Ghost; 2] =
+    [Ghost { time: 0.0, tint: [1.0, 0.25, 0.25, 0.5] }, Ghost { time: 1.0, tint: [0.25, 1.0, 0.25, 0.5] }];
+
+/// The instance playing `animation` (not looping: looping, time 1 would wrap to 0) at `time`.
+fn posed(doc: &Document, animation: &str, time: f32, looping: bool) -> Instance {
+    let mut instance = Instance::new(doc);
+    assert!(instance.set_animation(doc, Some(animation), looping));
+    instance.set_time(time);
+    instance.update(doc);
+    instance
+}
 
 /// Onion skin: an orange square sliding from x = −32 to 32, drawn at its middle (x = 0)
 /// over a red ghost of its start and a green ghost of its end. The ghosts show where the
 /// character does not cover them, as the square multiplied by their premultiplied tint.
 #[test]
 fn tinted_ghosts_under_the_character() {
-    let doc = load_json(
-        r#"{
-      "format": "gelenk", "version": 1, "name": "ghosts",
-      "bones": [{"name": "root"}],
-      "slots": [{"name": "body", "bone": "root", "attachment": "square"}],
-      "skins": [{"name": "default", "attachments": {"body": {"square": {"type": "region", "image": "square"}}}}],
-      "images": [{"name": "square"}],
-      "animations": [{"name": "slide", "duration": 1, "bones": {
-        "root": {"translate": [{"time": 0, "x": -32, "y": 0}, {"time": 1, "x": 32, "y": 0}]}}}]
-    }"#,
-    );
-    let posed = |time: f32| {
-        let mut instance = Instance::new(&doc);
-        assert!(instance.set_animation(&doc, Some("slide"), false));
-        instance.set_time(time);
-        instance.update(&doc);
-        instance
-    };
-    let (red, green) = ([1.0, 0.25, 0.25, 0.5], [0.25, 1.0, 0.25, 0.5]);
+    let doc = load_case("ghosts");
+    let posed = |time: f32| posed(&doc, GHOST_ANIMATION, time, false);
+    let (red, green) = (GHOSTS[0].tint, GHOSTS[1].tint);
     let mut list = DrawList::new();
-    list.add_ghost(&doc, &posed(0.0), red);
-    list.add_ghost(&doc, &posed(1.0), green);
-    list.add(&doc, &posed(0.5));
+    for g in &GHOSTS {
+        list.add_ghost(&doc, &posed(g.time), g.tint);
+    }
+    list.add(&doc, &posed(GHOST_CHARACTER_TIME));
     assert_eq!(list.batches.len(), 1, "ghosts and character of one image: one draw call");
     let mut offscreen = Offscreen::new(GHOST_SIZE.0, GHOST_SIZE.1).expect(NEEDS_GPU);
     offscreen.renderer_mut().set_images(&doc.images);
