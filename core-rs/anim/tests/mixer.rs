@@ -36,7 +36,7 @@ const DOC: &str = r#"{
 }"#;
 
 fn doc() -> Document {
-    let file: FileDocument = serde_json::from_str(DOC).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(DOC).unwrap();
     Document::from_file(file, &[]).unwrap()
 }
 
@@ -395,7 +395,7 @@ fn a_delay_after_a_blend_space_is_counted_in_seconds() {
 
 #[test]
 fn a_keyed_blur_interpolates_and_crossfades_like_a_colour() {
-    let file: FileDocument = serde_json::from_str(
+    let file: FileDocument = gelenk_model::json::from_str(
         r#"{"format":"gelenk","version":1,"bones":[{"name":"root"}],
             "slots":[{"name":"glow","bone":"root","blur":1}],
             "animations":[
@@ -416,7 +416,7 @@ fn a_keyed_blur_interpolates_and_crossfades_like_a_colour() {
 
 #[test]
 fn keyed_transform_mixes_interpolate_crossfade_and_add_like_ik_mixes() {
-    let file: FileDocument = serde_json::from_str(
+    let file: FileDocument = gelenk_model::json::from_str(
         r#"{"format":"gelenk","version":1,"bones":[{"name":"root"},{"name":"a","parent":"root"},{"name":"t"}],
             "transform":[{"name":"follow","bones":["a"],"target":"t","mixX":0.5}],
             "animations":[
@@ -462,7 +462,7 @@ const PARTS: &str = r#"{
 
 #[test]
 fn values_keyed_apart_sample_on_their_own_curves_and_crossfade_with_whole_ones() {
-    let file: FileDocument = serde_json::from_str(PARTS).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(PARTS).unwrap();
     let doc = Document::from_file(file, &[]).unwrap();
     let (whole, parts) = (Source::Animation(0), Source::Animation(1));
     let alone = |source: Source, t: f32| {

@@ -233,7 +233,7 @@ fn simulate(args: &Args) -> Result<(), CliError> {
 /// A project JSON and its images (read from `images/NAME.png` beside it).
 fn project(input: &str) -> Result<(FileDocument, Vec<Vec<u8>>), CliError> {
     let json = read(input)?;
-    let file: FileDocument = serde_json::from_slice(&json)
+    let file: FileDocument = gelenk_model::json::from_slice(&json)
         .map_err(|e| CliError::Load { path: input.into(), source: LoadError::Json(e.to_string()) })?;
     let dir = Path::new(input).parent().unwrap_or(Path::new("."));
     let pngs = file

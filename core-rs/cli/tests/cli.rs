@@ -26,7 +26,8 @@ fn scratch(name: &str) -> PathBuf {
 /// The demo source with one change, packed into a file.
 fn demo_variant(name: &str, change: impl FnOnce(&mut FileDocument)) -> PathBuf {
     let source = repo().join("public/demo/hero");
-    let mut file: FileDocument = serde_json::from_slice(&std::fs::read(source.join("hero.json")).unwrap()).unwrap();
+    let mut file: FileDocument =
+        gelenk_model::json::from_slice(&std::fs::read(source.join("hero.json")).unwrap()).unwrap();
     change(&mut file);
     let pngs: Vec<Vec<u8>> = file
         .images

@@ -58,5 +58,6 @@ pub(crate) fn add_event(state: &mut State, name: String) -> Result<(), EditError
 
 /// Reads one animation from the JSON of a document's "animations" entry.
 pub fn parse_animation(json: &str) -> Result<FileAnimation, EditError> {
-    serde_json::from_str(json).map_err(|e| EditError::Refused(format!("the animation's JSON does not read: {e}")))
+    gelenk_model::json::from_str(json)
+        .map_err(|e| EditError::Refused(format!("the animation's JSON does not read: {e}")))
 }

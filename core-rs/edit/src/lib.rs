@@ -34,7 +34,7 @@ pub use skins::SkinView;
 pub use state::{AttachmentRef, Section};
 
 use gelenk_model::file::{FileBone, FileDocument, FileIk, FileSlot, FileTransform};
-use gelenk_model::{unpack, Document, FORMAT_VERSION};
+use gelenk_model::{json, unpack, Document, FORMAT_VERSION};
 use history::{Change, History, Patch, Step};
 use state::State;
 use std::rc::Rc;
@@ -97,7 +97,7 @@ impl EditSession {
     /// A new project with one root bone.
     pub fn new(name: &str) -> Result<Self, EditError> {
         let json = serde_json::json!({ "format": "gelenk", "version": FORMAT_VERSION, "name": name, "bones": [{ "name": "root" }] });
-        let file: FileDocument = serde_json::from_value(json).map_err(|e| EditError::Load(e.to_string()))?;
+        let file: FileDocument = json::from_value(json).map_err(|e| EditError::Load(e.to_string()))?;
         Self::from_file(file, Vec::new())
     }
 
@@ -108,7 +108,7 @@ impl EditSession {
         let Some((json, rest)) = chunks.split_first().filter(|(c, _)| &c.tag == b"JSON") else {
             return Err(EditError::Load("the file does not start with its document".into()));
         };
-        let file: FileDocument = serde_json::from_slice(json.data).map_err(|e| EditError::Load(e.to_string()))?;
+        let file: FileDocument = json::from_slice(json.data).map_err(|e| EditError::Load(e.to_string()))?;
         let mut pngs = Vec::with_capacity(rest.len());
         for chunk in rest {
             if &chunk.tag != b"IMG " {

@@ -2,21 +2,16 @@
 //! callers with plain strings (wasm, the CLI) parse and print them as the format does.
 
 use crate::EditError;
-use serde::de::DeserializeOwned;
-use serde::Serialize;
+use gelenk_model::json::Named;
 
 /// Parses a format name, e.g. `parse::<Inherit>("inherit mode", "noScale")`.
-pub fn parse<T: DeserializeOwned>(what: &'static str, name: &str) -> Result<T, EditError> {
-    serde_json::from_value(serde_json::Value::String(name.to_owned()))
-        .map_err(|_| EditError::Refused(format!("'{name}' is not a {what}")))
+pub fn parse<T: Named>(what: &'static str, name: &str) -> Result<T, EditError> {
+    T::from_name(name).ok_or_else(|| EditError::Refused(format!("'{name}' is not a {what}")))
 }
 
-/// The format name of a value (empty if it has none).
-pub fn name_of<T: Serialize>(value: &T) -> String {
-    match serde_json::to_value(value) {
-        Ok(serde_json::Value::String(s)) => s,
-        _ => String::new(),
-    }
+/// The format name of a value.
+pub fn name_of<T: Named>(value: &T) -> String {
+    value.name().to_owned()
 }
 
 #[cfg(test)]

@@ -16,7 +16,7 @@ fn set(json: &str) -> Command {
 fn with_blend_space() -> EditSession {
     let mut file = arm_file();
     file.animations.push(parse_animation(r#"{ "name": "still" }"#).unwrap());
-    file.blend_spaces = serde_json::from_value(serde_json::json!([{ "name": "mood", "parameters": ["calm"],
+    file.blend_spaces = gelenk_model::json::from_value(serde_json::json!([{ "name": "mood", "parameters": ["calm"],
         "points": [{ "animation": "wave", "at": [1] }, { "animation": "still", "at": [0] }] }]))
     .unwrap();
     EditSession::from_file(file, vec![Arc::from(png(16, 32))]).unwrap()

@@ -295,7 +295,7 @@ fn a_weighted_mesh_regenerates_weighted_over_its_bones() {
 fn a_deformed_mesh_is_not_rebuilt() {
     let mut file = common::arm_file();
     let deform = serde_json::json!({ "skin": { "skin": [{ "time": 0 }] } });
-    file.animations[0].deform = serde_json::from_value(deform).unwrap();
+    file.animations[0].deform = gelenk_model::json::from_value(deform).unwrap();
     let mut s = EditSession::from_file(file, vec![Arc::from(common::png(16, 32))]).unwrap();
     let slot = s.slot_id("skin").unwrap();
     let e = s.apply(Command::MeshFromImage { slot, params: MeshParams::default() }).unwrap_err();

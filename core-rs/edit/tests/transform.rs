@@ -10,13 +10,13 @@ use std::sync::Arc;
 
 fn with_constraint() -> EditSession {
     let mut file = arm_file();
-    let t: FileTransform = serde_json::from_value(
+    let t: FileTransform = gelenk_model::json::from_value(
         serde_json::json!({ "name": "follow", "bones": ["hand"], "target": "target", "mixX": 0.5 }),
     )
     .expect("parses");
     file.transform.push(t);
     let keys = serde_json::json!([{ "time": 0, "mixRotate": 0.5 }]);
-    file.animations[0].transform.insert("follow".into(), serde_json::from_value(keys).expect("keys parse"));
+    file.animations[0].transform.insert("follow".into(), gelenk_model::json::from_value(keys).expect("keys parse"));
     EditSession::from_file(file, vec![Arc::from(png(16, 32))]).expect("valid")
 }
 
@@ -91,7 +91,8 @@ fn an_added_transform_constraint_has_spines_defaults_and_puts_the_bone_on_its_ta
     let (s, id) = added();
     assert_eq!(s.transforms()[0].0, id);
     let defaults: FileTransform =
-        serde_json::from_value(serde_json::json!({ "name": "follow", "bones": ["hand"], "target": "target" })).unwrap();
+        gelenk_model::json::from_value(serde_json::json!({ "name": "follow", "bones": ["hand"], "target": "target" }))
+            .unwrap();
     assert_eq!(only(&s), defaults);
     let t = only(&s);
     let mixes = [t.mix_rotate, t.mix_x, t.mix_y, t.mix_scale_x, t.mix_scale_y, t.mix_shear_y];

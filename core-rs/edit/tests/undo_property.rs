@@ -430,9 +430,9 @@ fn step(s: &mut EditSession, op: &Op) -> Result<(), gelenk_edit::EditError> {
 fn arm_with_transform() -> gelenk_edit::EditSession {
     let mut file = common::arm_file();
     let t = serde_json::json!({ "name": "follow", "bones": ["hand"], "target": "target", "mixX": 0.5 });
-    file.transform.push(serde_json::from_value(t).expect("parses"));
+    file.transform.push(gelenk_model::json::from_value(t).expect("parses"));
     let keys = serde_json::json!([{ "time": 0, "mixRotate": 0.5 }]);
-    file.animations[0].transform.insert("follow".into(), serde_json::from_value(keys).expect("parses"));
+    file.animations[0].transform.insert("follow".into(), gelenk_model::json::from_value(keys).expect("parses"));
     let pngs = arm().pngs().to_vec();
     gelenk_edit::EditSession::from_file(file, pngs).expect("valid")
 }

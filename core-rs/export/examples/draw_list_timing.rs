@@ -54,8 +54,8 @@ fn time(reps: usize, mut build: impl FnMut()) -> f64 {
 
 fn main() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../public/demo/hero");
-    let file: FileDocument =
-        serde_json::from_slice(&std::fs::read(dir.join("hero.json")).expect("the demo")).expect("the demo's JSON");
+    let file: FileDocument = gelenk_model::json::from_slice(&std::fs::read(dir.join("hero.json")).expect("the demo"))
+        .expect("the demo's JSON");
     let pngs: Vec<Vec<u8>> = file
         .images
         .iter()

@@ -11,7 +11,7 @@ use std::path::Path;
 
 fn demo() -> (FileDocument, Vec<Vec<u8>>) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../public/demo/hero");
-    let file: FileDocument = serde_json::from_slice(&std::fs::read(dir.join("hero.json")).unwrap()).unwrap();
+    let file: FileDocument = gelenk_model::json::from_slice(&std::fs::read(dir.join("hero.json")).unwrap()).unwrap();
     let pngs = file.images.iter().map(|i| std::fs::read(dir.join("images").join(format!("{}.png", i.name))).unwrap());
     let pngs = pngs.collect();
     (file, pngs)

@@ -321,7 +321,7 @@ impl Document {
             }
             None => return Err(LoadError::Malformed("the file has no document".into())),
         };
-        let file: FileDocument = serde_json::from_slice(json).map_err(|e| LoadError::Json(e.to_string()))?;
+        let file: FileDocument = crate::json::from_slice(json).map_err(|e| LoadError::Json(e.to_string()))?;
         let mut pngs = Vec::with_capacity(rest.len());
         for chunk in rest {
             if &chunk.tag != b"IMG " {

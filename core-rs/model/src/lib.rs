@@ -1,9 +1,9 @@
 //! The Gelenk document: setup data (skeleton, slots, skins, images, animations, blend
 //! spaces), the `.gelenk` container format, and validation.
 //!
-//! Two layers: [`file`] holds the serde shapes that are written to disk (things refer to
-//! each other by name, as artists read them), and [`Document`] is the validated,
-//! index-resolved form every other crate works with.
+//! Two layers: [`file`] (from `gelenk-format`) holds the shapes that are written to disk
+//! (things refer to each other by name, as artists read them), and [`Document`] is the
+//! validated, index-resolved form every other crate works with.
 
 mod channels;
 mod constraints;
@@ -11,9 +11,10 @@ mod container;
 mod curve;
 mod document;
 mod error;
-pub mod file;
 mod image_asset;
 mod validate;
+
+pub use gelenk_format::{file, json};
 
 pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};
 pub use constraints::{IkConstraint, Step, TransformConstraint, TransformValues};

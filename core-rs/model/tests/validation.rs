@@ -5,7 +5,7 @@ use gelenk_model::{Curve, Document, LoadError, Property, Shape};
 
 /// Validates a document given as JSON (without images).
 fn load(json: &str) -> Result<Document, LoadError> {
-    let file: FileDocument = serde_json::from_str(json).expect("test JSON parses");
+    let file: FileDocument = gelenk_model::json::from_str(json).expect("test JSON parses");
     Document::from_file(file, &[])
 }
 
@@ -187,7 +187,7 @@ fn blend_spaces_are_checked() {
 #[test]
 fn image_chunks_must_match_the_image_list() {
     let file: FileDocument =
-        serde_json::from_str(r#"{"format":"gelenk","version":1,"images":[{"name":"head"}]}"#).unwrap();
+        gelenk_model::json::from_str(r#"{"format":"gelenk","version":1,"images":[{"name":"head"}]}"#).unwrap();
     let e = Document::from_file(file, &[]).unwrap_err();
     assert!(matches!(e, LoadError::Malformed(_)), "{e}");
 }
@@ -232,7 +232,7 @@ fn mesh_problems(mesh: &str, deform: &str) -> Vec<String> {
     );
     let mut png = Vec::new();
     image::RgbaImage::new(1, 1).write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png).unwrap();
-    match Document::from_file(serde_json::from_str(&json).expect("test JSON parses"), &[&png]) {
+    match Document::from_file(gelenk_model::json::from_str(&json).expect("test JSON parses"), &[&png]) {
         Err(LoadError::Invalid(problems)) => problems,
         other => panic!("expected validation problems, got {other:?}"),
     }
@@ -283,7 +283,7 @@ fn deform_keys_need_one_offset_per_vertex_of_a_mesh() {
 fn a_transform_constraint_writes_only_what_differs_from_the_defaults() {
     let json = r#"{"format":"gelenk","version":1,"bones":[{"name":"a"},{"name":"b"}],
         "transform":[{"name":"t","bones":["b"],"target":"a","x":2,"mixY":0.5,"local":true}]}"#;
-    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(json).unwrap();
     let t = &file.transform[0];
     assert_eq!((t.mix_rotate, t.mix_y, t.scale_x, t.relative), (1.0, 0.5, 0.0, false));
     let written = serde_json::to_value(&file).unwrap();

@@ -58,7 +58,8 @@ fn document(bones: &[RandomBone], inherit: &str) -> Document {
             bone
         })
         .collect();
-    let file: FileDocument = serde_json::from_value(json!({"format": "gelenk", "version": 1, "bones": bones})).unwrap();
+    let file: FileDocument =
+        gelenk_model::json::from_value(json!({"format": "gelenk", "version": 1, "bones": bones})).unwrap();
     Document::from_file(file, &[]).unwrap()
 }
 

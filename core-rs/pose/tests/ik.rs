@@ -7,7 +7,7 @@ use gelenk_model::{Document, LoadError};
 use gelenk_pose::Instance;
 
 fn load(json: &str) -> Result<Document, LoadError> {
-    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(json).unwrap();
     Document::from_file(file, &[])
 }
 
@@ -114,7 +114,7 @@ fn keyed_mix_and_bend_drive_the_solve_and_a_runtime_mix_overrides_them() {
 fn ik_keys_name_an_existing_constraint_and_a_mix_in_range() {
     let ik = r#"{"name":"leg","type":"twoBone","bones":["thigh","shin"],"target":"target"}"#;
     let load_with = |animations: &str| {
-        let file: FileDocument = serde_json::from_str(&format!(
+        let file: FileDocument = gelenk_model::json::from_str(&format!(
             r#"{{"format":"gelenk","version":1,"bones":[{{"name":"root"}},{{"name":"thigh","parent":"root","length":100}},
               {{"name":"shin","parent":"thigh","x":100,"length":100}},{{"name":"target","parent":"root"}}],
               "ik":[{ik}],"animations":{animations}}}"#

@@ -16,7 +16,7 @@ fn png() -> Vec<u8> {
 }
 
 fn load(json: &str) -> Document {
-    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(json).unwrap();
     Document::from_file(file, &[&png()]).unwrap()
 }
 

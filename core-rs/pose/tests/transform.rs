@@ -8,7 +8,7 @@ use gelenk_model::{Document, LoadError, Step, Transform};
 use gelenk_pose::{Affine, Instance};
 
 fn load(json: &str) -> Result<Document, LoadError> {
-    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(json).unwrap();
     Document::from_file(file, &[])
 }
 

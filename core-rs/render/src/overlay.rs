@@ -468,7 +468,7 @@ mod tests {
 
     fn skeleton(bones: &str) -> Document {
         let json = format!(r#"{{"format": "gelenk", "version": 1, "bones": {bones}}}"#);
-        let file = serde_json::from_str(&json).expect("a document");
+        let file = gelenk_model::json::from_str(&json).expect("a document");
         Document::from_file(file, &[]).expect("it loads")
     }
 

@@ -42,7 +42,7 @@ fn doc() -> Document {
         "drawOrder": [{"time": 0.25, "order": ["front", "back"]}]
       }]
     }"#;
-    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(json).unwrap();
     let png = png();
     Document::from_file(file, &[&png, &png]).unwrap()
 }
@@ -122,7 +122,7 @@ fn tinted_and_blurred() -> Document {
         "soft": {"blur": [{"time": 0, "value": 4}, {"time": 1, "value": 0}]}
       }}]
     }"#;
-    let file: FileDocument = serde_json::from_str(json).unwrap();
+    let file: FileDocument = gelenk_model::json::from_str(json).unwrap();
     Document::from_file(file, &[&png()]).unwrap()
 }
 

@@ -48,7 +48,7 @@ pub fn arm_file() -> FileDocument {
             "ik": { "reach": [{ "time": 0, "mix": 0.5 }] }
         }]
     });
-    serde_json::from_value(json).expect("the fixture parses")
+    gelenk_model::json::from_value(json).expect("the fixture parses")
 }
 
 pub fn arm() -> EditSession {
