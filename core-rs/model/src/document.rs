@@ -1,7 +1,7 @@
 use crate::container::{pack, tag_name, unpack, Chunk};
 use crate::file::{FileDocument, Inherit};
 use crate::validate::Validator;
-use crate::{BoneChannels, Curve, IkConstraint, ImageAsset, LoadError, Step, FORMAT_VERSION};
+use crate::{BoneChannels, Curve, IkConstraint, ImageAsset, Key, LoadError, Step, FORMAT_VERSION};
 use std::collections::BTreeMap;
 
 pub use crate::file::BlendMode;
@@ -118,14 +118,6 @@ pub struct Skin {
     /// Per slot index: attachment name (index into [`Document::attachment_names`]) →
     /// attachment.
     pub attachments: Vec<BTreeMap<usize, Attachment>>,
-}
-
-/// A key: a value at a time, and the curve towards the next key.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Key<V> {
-    pub time: f32,
-    pub value: V,
-    pub curve: Curve,
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -5,21 +5,18 @@
 //! (things refer to each other by name, as artists read them), and [`Document`] is the
 //! validated, index-resolved form every other crate works with.
 
-mod channels;
 mod constraints;
 mod container;
-mod curve;
 mod document;
 mod error;
 mod image_asset;
 mod validate;
 
 pub use gelenk_format::{file, json};
+pub use gelenk_keys::{round, wrap_degrees, Bezier, BoneChannels, Channel, Curve, Key, Property, Samples, Shape};
 
-pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};
 pub use constraints::{IkConstraint, Step, TransformConstraint, TransformValues};
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
-pub use curve::{Bezier, Curve, Shape};
 pub use document::*;
 pub use error::LoadError;
 pub use file::Inherit;

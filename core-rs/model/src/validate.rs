@@ -6,7 +6,7 @@ use crate::file::{
     CurveName, FileAttachment, FileColorKey, FileCurve, FileDeformKey, FileDocument, FileInfluence, FileMesh,
     FileValueKey, FileVectorKey,
 };
-use crate::{BoneChannels, Curve, ImageAsset, LoadError, Property};
+use crate::{BoneChannels, Curve, ImageAsset, Key, LoadError, Property};
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Display;
 
