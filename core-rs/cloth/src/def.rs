@@ -251,7 +251,7 @@ impl ClothDef {
                 edges.push((a.min(b), a.max(b), far));
             }
         }
-        edges.sort_unstable();
+        gelenk_sort::sort(&mut edges);
         let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(edges.len());
         let mut across: Vec<(u32, u32)> = Vec::new();
         let mut i = 0;
@@ -274,7 +274,7 @@ impl ClothDef {
             }
             i = j;
         }
-        across.sort_unstable();
+        gelenk_sort::sort(&mut across);
         across.dedup();
         // A far-vertex pair that is already a triangle edge needs no second link.
         across.retain(|pair| pairs.binary_search(pair).is_err());
@@ -495,7 +495,7 @@ fn sort_links(links: &mut [Link], n: usize, pin_weights: &[f32]) {
         }
     }
     let level = |l: &Link| hops[l.a as usize].min(hops[l.b as usize]);
-    links.sort_by_key(|l| (level(l), l.a.min(l.b), l.a.max(l.b)));
+    gelenk_sort::sort_by_key(links, |l| (level(l), l.a.min(l.b), l.a.max(l.b)));
     // Within a level, a greedy edge colouring: links of one colour share no particle, so
     // consecutive updates do not wait on each other's stores (about 3× faster than plain
     // index order, where each link reuses the particle the one before it just wrote).
@@ -520,7 +520,7 @@ fn sort_links(links: &mut [Link], n: usize, pin_weights: &[f32]) {
         first = end;
     }
     let mut order: Vec<usize> = (0..links.len()).collect();
-    order.sort_by_key(|&i| keys[i]);
+    gelenk_sort::sort_by_key(&mut order, |&i| keys[i]);
     let sorted: Vec<Link> = order.iter().map(|&i| links[i]).collect();
     links.copy_from_slice(&sorted);
 }

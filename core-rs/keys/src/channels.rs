@@ -70,7 +70,7 @@ impl Property {
 }
 
 /// One keyed property of one bone.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Channel {
     pub bone: usize,
     pub property: Property,
@@ -219,7 +219,7 @@ impl BoneChannels {
 
     /// Orders the channels and builds the grid, once every channel is in.
     pub fn finish(&mut self) {
-        self.channels.sort_by_key(|c| (c.property, c.bone));
+        gelenk_sort::sort_by_key(&mut self.channels, |c| (c.property, c.bone));
         self.parts = self.channels.iter().any(|c| c.property.whole().0 != c.property);
         for (i, p) in Property::ALL.iter().enumerate() {
             self.starts[i + 1] = self.channels.partition_point(|c| c.property <= *p);

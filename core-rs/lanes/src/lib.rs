@@ -1,6 +1,6 @@
 //! Four `f32` lanes in one SIMD register: SSE2 on x86-64 (always present there), `simd128`
 //! in wasm when the build enables it, plain arrays elsewhere. Only what its users need:
-//! sampling Bézier keys (`gelenk-model`), the local matrices of forward kinematics
+//! sampling Bézier keys (`gelenk-keys`), the local matrices of forward kinematics
 //! (`gelenk-pose`) and the cloth's link solver (`gelenk-cloth`). Every lane computes exactly
 //! what the scalar code computes (IEEE add, sub, mul, div and sqrt are correctly rounded,
 //! the conversions truncate, selects stand in for comparisons), so results do not depend on

@@ -973,8 +973,8 @@ fn sorted_by_time<T>(mut items: Vec<T>, time: impl Fn(&T) -> f32) -> Vec<T> {
     items
 }
 
-/// Puts `items` in time order, keeping the file order of equal times. One sort of (time,
-/// index) pairs serves every kind of key: a sort per kind costs the wasm about 10 KB each.
+/// Puts `items` in time order, keeping the file order of equal times. One sort of indices
+/// serves every kind of key.
 fn sort_by_time<T>(items: &mut Vec<T>, time: impl Fn(&T) -> f32) {
     let times: Vec<f32> = items.iter().map(time).collect();
     if times.windows(2).all(|w| w[0].total_cmp(&w[1]).is_le()) {
@@ -985,7 +985,13 @@ fn sort_by_time<T>(items: &mut Vec<T>, time: impl Fn(&T) -> f32) {
 }
 
 fn time_order(times: &[f32]) -> Vec<usize> {
-    let mut order: Vec<(f32, usize)> = times.iter().copied().zip(0..).collect();
-    order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    order.into_iter().map(|(_, i)| i).collect()
+    let mut order: Vec<usize> = (0..times.len()).collect();
+    gelenk_sort::sort_by_key(&mut order, |&i| total_order(times[i]));
+    order
+}
+
+/// An integer that orders as `f32::total_cmp` orders (its own formula).
+fn total_order(x: f32) -> i32 {
+    let bits = x.to_bits() as i32;
+    bits ^ (((bits >> 31) as u32) >> 1) as i32
 }

@@ -402,7 +402,7 @@ impl Painter<'_> {
                 edges.push([a.min(b), a.max(b)]);
             }
         }
-        edges.sort_unstable();
+        gelenk_sort::sort(edges);
         edges.dedup();
         let at = |i: u32| positions.get(i as usize).copied();
         for &[a, b] in edges.iter() {
