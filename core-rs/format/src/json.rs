@@ -1,5 +1,5 @@
 //! Reads JSON straight into typed values, with no tree in between and no code generated
-//! per type beyond a few field matches ([`read_struct!`]): the document reader of every
+//! per type beyond a few field matches ([`file_struct!`]): the document reader of every
 //! build, and a tenth of the size of a serde deserializer in the player's wasm. Errors
 //! name the path to the value and its line and column
 //! (`animations[0].bones.arm.rotate[3].time: expected a number, found a string (line 9,
@@ -524,12 +524,24 @@ impl<T: Named> Read for T {
     }
 }
 
-/// Reads a struct from an object of its fields by name: `field: "key"` is required,
-/// `field: "key" or default` may be left out. Unknown keys are errors, as are keys given
-/// twice. Defines `read_fields(reader, ignored keys)` and [`Read`].
+/// Defines a struct of the file together with its JSON: each field names its key,
+/// `pub field: Type = "key"` is required and `pub field: Type = "key" or default` may be
+/// left out. serde writes the same keys (the attributes given pass through); [`Read`]
+/// reads them, refusing unknown keys and keys given twice. Also defines
+/// `read_fields(reader, ignored keys)`, for objects that share theirs with a tag.
 #[macro_export]
-macro_rules! read_struct {
-    ($ty:ident { $($field:ident: $key:literal $(or $default:expr)?),* $(,)? }) => {
+macro_rules! file_struct {
+    (
+        $(#[$meta:meta])*
+        pub struct $ty:ident {
+            $($(#[$field_meta:meta])* pub $field:ident: $field_ty:ty = $key:literal $(or $default:expr)?),* $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        pub struct $ty {
+            $($(#[$field_meta])* #[serde(rename = $key)] pub $field: $field_ty,)*
+        }
+
         impl $ty {
             /// Reads the object's fields, passing over the `ignored` keys.
             pub(crate) fn read_fields(r: &mut $crate::json::Reader<'_>, ignored: &[&str]) -> Result<Self, $crate::json::JsonError> {
@@ -542,7 +554,7 @@ macro_rules! read_struct {
                         _ => return Err(r.unknown_field(&key)),
                     }
                 }
-                Ok(Self { $($field: $crate::read_struct!(@value r, $field, $key $(, $default)?),)* })
+                Ok(Self { $($field: $crate::file_struct!(@value r, $field, $key $(, $default)?),)* })
             }
         }
 
