@@ -211,3 +211,21 @@ fn names_read_and_write_as_the_format_spells_them() {
     }
     assert_eq!(Inherit::from_name("NoScale"), None, "names are case-sensitive");
 }
+
+proptest::proptest! {
+    /// Any text is read or refused, never a panic: a byte of a full document replaced,
+    /// removed or doubled (cutting strings, escapes, numbers and UTF-8 sequences anywhere).
+    #[test]
+    fn damaged_documents_are_read_or_refused_never_a_panic(at in 0.0f64..1.0, byte in proptest::prelude::any::<u8>(), how in 0..3u8) {
+        let mut bytes = serde_json::to_vec(&everything()).unwrap();
+        let i = ((bytes.len() as f64 * at) as usize).min(bytes.len() - 1);
+        match how {
+            0 => bytes[i] = byte,
+            1 => { bytes.remove(i); }
+            _ => bytes.insert(i, bytes[i]),
+        }
+        if let Err(e) = from_slice::<FileDocument>(&bytes) {
+            proptest::prop_assert!(e.to_string().contains("(line "), "{e}");
+        }
+    }
+}
