@@ -13,9 +13,13 @@ use std::fmt;
 /// untrusted files).
 const MAX_DEPTH: u32 = 128;
 
-/// What is wrong with a JSON text, and where.
+/// What is wrong with a JSON text, and where. Boxed: every `?` of the reader moves it,
+/// and one pointer costs less code to move than the whole record.
 #[derive(Debug, Clone, PartialEq)]
-pub struct JsonError {
+pub struct JsonError(Box<Problem>);
+
+#[derive(Debug, Clone, PartialEq)]
+struct Problem {
     /// Innermost first.
     path: Vec<Segment>,
     message: String,
@@ -31,27 +35,28 @@ enum Segment {
 
 impl JsonError {
     fn in_key(mut self, key: &str) -> Self {
-        self.path.push(Segment::Key(key.to_owned()));
+        self.0.path.push(Segment::Key(key.to_owned()));
         self
     }
 
     fn in_index(mut self, index: usize) -> Self {
-        self.path.push(Segment::Index(index));
+        self.0.path.push(Segment::Index(index));
         self
     }
 }
 
 impl fmt::Display for JsonError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, segment) in self.path.iter().rev().enumerate() {
+        let Problem { path, message, line, column } = &*self.0;
+        for (i, segment) in path.iter().rev().enumerate() {
             match segment {
                 Segment::Key(key) if i == 0 => write!(f, "{key}")?,
                 Segment::Key(key) => write!(f, ".{key}")?,
                 Segment::Index(index) => write!(f, "[{index}]")?,
             }
         }
-        let separator = if self.path.is_empty() { "" } else { ": " };
-        write!(f, "{separator}{} (line {}, column {})", self.message, self.line, self.column)
+        let separator = if path.is_empty() { "" } else { ": " };
+        write!(f, "{separator}{message} (line {line}, column {column})")
     }
 }
 
@@ -134,12 +139,12 @@ impl<'a> Reader<'a> {
     fn error_at(&self, at: usize, message: impl Into<String>) -> JsonError {
         let before = &self.bytes()[..at.min(self.text.len())];
         let line_start = before.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
-        JsonError {
+        JsonError(Box::new(Problem {
             path: Vec::new(),
             message: message.into(),
             line: before.iter().filter(|&&b| b == b'\n').count() + 1,
             column: String::from_utf8_lossy(&before[line_start..]).chars().count() + 1,
-        }
+        }))
     }
 
     /// "expected `what`, found …" for the value at the current position.
