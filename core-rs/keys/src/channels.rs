@@ -2,12 +2,13 @@
 //! channel over one flat key array, grouped by property so that applying them needs no
 //! branch per channel. A key carries what sampling its segment needs (value, change to
 //! the next key, the easing polynomial), so a sample reads one key and the next key's
-//! time. A grid over the animation's time line holds, per cell and channel, the last key
+//! time; a Bézier key is split into pieces whose polynomials follow its curve, so that
+//! sampling solves for no curve parameter. A grid over the animation's time line holds, per cell and channel, the last key
 //! before the cell: sampling all channels at one time finds the cell once, and each
 //! channel's segment then in one branch-free step.
 
+use crate::pieces::pieces;
 use crate::{Curve, Key, Shape};
-use gelenk_lanes::F4;
 use std::ops::Range;
 
 /// What a channel's values drive on its bone. A vector property is keyed whole (both
@@ -158,13 +159,41 @@ struct KeyPoint {
     /// The next key's value minus this one's (for angles along the shorter arc): the
     /// value at eased fraction e is `value + delta · e`, as `lerp` and `lerp_angle` give.
     delta: [f32; 2],
-    /// The curve to the next key: its value fraction as a cubic in the curve parameter.
-    ease: [f32; 3],
-    /// The curve to the next key, as an index into the shapes.
+    /// The curve to the next key (or to the next piece of a Bézier): the value fraction as
+    /// a polynomial in the curve parameter, `[a, b, c, d, e]` of ((((a·s + b)·s + c)·s + d)·s
+    /// + e)·s.
+    ease: [f32; 5],
+    /// The curve to the next key, as an index into the shapes; [`PIECE`] for a key that
+    /// continues a Bézier (see [`piece_keys`]).
     shape: u32,
     /// `shape` where the curve parameter must be solved for from the time fraction (a
-    /// Bézier), else 0 (the parameter is the time fraction).
+    /// Bézier without pieces), else 0 (the parameter is the time fraction).
     solve: u32,
+}
+
+/// The `shape` of a key that continues the piecewise form of the key before it.
+const PIECE: u32 = u32::MAX;
+
+/// A Bézier key as keys that sample its pieces (see `pieces`): each starts where its
+/// piece does, with the value there and the piece's polynomial. `None` where the curve
+/// has no pieces or they are too close to tell apart in time.
+fn piece_keys(key: &KeyPoint, next_time: f32, shape: &Shape) -> Option<Vec<KeyPoint>> {
+    let pieces = pieces(shape)?;
+    let gap = next_time - key.time;
+    let starts: Vec<f32> = pieces.iter().map(|p| key.time + p.start * gap).collect();
+    let ends = starts.iter().skip(1).copied().chain([next_time]);
+    if starts.iter().zip(ends.clone()).any(|(start, end)| start >= &end) {
+        return None;
+    }
+    let keys = pieces.iter().zip(starts.iter().zip(ends)).enumerate().map(|(i, (piece, (&time, end)))| KeyPoint {
+        time,
+        inverse_gap: 1.0 / (end - time),
+        value: std::array::from_fn(|k| key.value[k] + key.delta[k] * piece.value),
+        ease: piece.ease,
+        shape: if i == 0 { key.shape } else { PIECE },
+        ..*key
+    });
+    Some(keys.collect())
 }
 
 /// Where a time falls in the grid, from [`BoneChannels::at`].
@@ -195,22 +224,30 @@ impl BoneChannels {
                 self.shapes.len() - 1
             });
             let s = &self.shapes[shape];
-            self.keys.push(KeyPoint {
+            let [a, b, c] = s.ease_coefficients();
+            let key = KeyPoint {
                 time: k.time,
                 inverse_gap: if next_time > k.time { 1.0 / (next_time - k.time) } else { 0.0 },
                 value: k.value,
                 delta: [change(k.value[0], next_value[0]), change(k.value[1], next_value[1])],
-                ease: s.ease_coefficients(),
+                ease: [0.0, 0.0, a, b, c],
                 shape: shape as u32,
-                solve: if s.linear_time() { 0 } else { shape as u32 },
-            });
+                solve: 0,
+            };
+            if s.linear_time() || next.is_none() || next_time <= k.time {
+                self.keys.push(key);
+            } else if let Some(pieces) = piece_keys(&key, next_time, s) {
+                self.keys.extend(pieces);
+            } else {
+                self.keys.push(KeyPoint { solve: shape as u32, ..key });
+            }
         }
         self.keys.push(KeyPoint {
             time: f32::INFINITY,
             inverse_gap: 0.0,
             value: last.value,
             delta: [0.0; 2],
-            ease: [0.0; 3],
+            ease: [0.0; 5],
             shape: 0,
             solve: 0,
         });
@@ -300,7 +337,8 @@ impl BoneChannels {
 
     /// The keys of a channel in time order: time, value and the shape of its curve.
     pub fn keys<'a>(&'a self, channel: &Channel) -> impl Iterator<Item = (f32, [f32; 2], &'a Shape)> + 'a {
-        self.keys[channel.first..=channel.last].iter().map(|k| (k.time, k.value, &self.shapes[k.shape as usize]))
+        let keys = self.keys[channel.first..=channel.last].iter().filter(|k| k.shape != PIECE);
+        keys.map(|k| (k.time, k.value, &self.shapes[k.shape as usize]))
     }
 
     /// The time of the last key of any channel (0 without keys).
@@ -325,11 +363,11 @@ impl BoneChannels {
     pub fn sample_into(&self, time: f32, bones: Option<&[bool]>, samples: &mut Samples) {
         let n = self.channels.len();
         samples.reserve(n);
-        let Samples { values, selected, count, solve, slow } = samples;
+        let Samples { values, selected, count, solve } = samples;
         match bones {
             None => {
                 *count = None;
-                self.sample(time, 0..n, values, solve, slow);
+                self.sample(time, 0..n, values, solve);
             }
             Some(mask) => {
                 // The channels in the mask, without a branch per channel.
@@ -339,21 +377,20 @@ impl BoneChannels {
                     kept += usize::from(mask.get(c.bone).copied().unwrap_or(false));
                 }
                 *count = Some(kept);
-                self.sample(time, selected[..kept].iter().map(|&i| i as usize), values, solve, slow);
+                self.sample(time, selected[..kept].iter().map(|&i| i as usize), values, solve);
             }
         }
     }
 
-    /// In passes, so that no branch depends on the kind of curve: every channel as if its
-    /// curve parameter were the time fraction, then the Bézier keys among them with two
-    /// Newton steps, then the few whose curve needs a careful solve.
+    /// In two passes, so that no branch depends on the kind of curve: every channel as if
+    /// its curve parameter were the time fraction (true of every key but the few Béziers
+    /// without pieces), then those few with their parameter solved for.
     fn sample(
         &self,
         time: f32,
         selection: impl Iterator<Item = usize>,
         values: &mut [[f32; 2]],
         solve: &mut [Pending],
-        slow: &mut [Pending],
     ) {
         let at = self.at(time);
         let mut pending = 0;
@@ -369,23 +406,7 @@ impl BoneChannels {
             solve[pending] = Pending { index: index as u32, key: k as u32, x };
             pending += usize::from(key.solve != 0);
         }
-        let mut careful = 0;
-        for chunk in solve[..pending].chunks(4) {
-            // Four at a time in SIMD lanes (a short last chunk repeats its first entry).
-            let p: [Pending; 4] = std::array::from_fn(|l| chunk.get(l).copied().unwrap_or(chunk[0]));
-            // SAFETY: the first pass wrote these entries from valid key indices, and a
-            // key's `solve` indexes `shapes` (see `push`).
-            let keys = p.map(|p| unsafe { self.keys.get_unchecked(p.key as usize) });
-            let shapes = keys.map(|k| unsafe { self.shapes.get_unchecked(k.solve as usize) });
-            let s = Shape::refine4(shapes, F4::new(p.map(|p| p.x))).to_array();
-            for (l, p) in chunk.iter().enumerate() {
-                // SAFETY: the first pass wrote `index` from a valid channel index.
-                *unsafe { values.get_unchecked_mut(p.index as usize) } = keys[l].at(s[l]);
-                slow[careful] = *p;
-                careful += usize::from(!shapes[l].steady());
-            }
-        }
-        for p in &slow[..careful] {
+        for p in &solve[..pending] {
             let key = &self.keys[p.key as usize];
             let shape = &self.shapes[key.solve as usize];
             values[p.index as usize] = key.at(shape.solve(p.x, shape.guess(p.x)));
@@ -418,8 +439,8 @@ impl KeyPoint {
     /// The value at curve parameter `s` of the segment to the next key.
     #[inline(always)]
     fn at(&self, s: f32) -> [f32; 2] {
-        let [a, b, c] = self.ease;
-        let e = ((a * s + b) * s + c) * s;
+        let [a, b, c, d, e] = self.ease;
+        let e = ((((a * s + b) * s + c) * s + d) * s + e) * s;
         [self.value[0] + self.delta[0] * e, self.value[1] + self.delta[1] * e]
     }
 }
@@ -434,13 +455,11 @@ pub struct Samples {
     /// `count` of these.
     selected: Vec<u32>,
     count: Option<usize>,
-    /// Channels whose key's curve needs its parameter solved for…
+    /// Channels whose key's curve needs its parameter solved for.
     solve: Vec<Pending>,
-    /// …and of those, the ones that need care.
-    slow: Vec<Pending>,
 }
 
-/// A channel left for a later pass: its index, its key and the time fraction.
+/// A channel left for the second pass: its index, its key and the time fraction.
 #[derive(Debug, Clone, Copy, Default)]
 struct Pending {
     index: u32,
@@ -453,10 +472,8 @@ impl Samples {
     pub fn reserve(&mut self, channels: usize) {
         if self.values.len() < channels {
             self.values.resize(channels, [0.0; 2]);
-            // Every pass writes one entry past the last it keeps.
-            for list in [&mut self.solve, &mut self.slow] {
-                list.resize(channels + 1, Pending::default());
-            }
+            // The first pass writes one entry past the last it keeps.
+            self.solve.resize(channels + 1, Pending::default());
             self.selected.resize(channels + 1, 0);
         }
     }
@@ -568,16 +585,32 @@ mod tests {
         c.finish();
         let (rotate, translate) = (c.group(Property::Rotate).start, c.group(Property::Translate).start);
         assert!((sample(&c, 0.25, rotate)[0] - 175.0).abs() < 1e-4);
-        for x in [0.0, 0.01, 0.3, 0.7, 0.99] {
+        // The Bézier's pieces follow it within 1e-4 of the change (10 units).
+        for x in [0.0, 0.01, 0.3, 0.5, 0.7, 0.99, 1.0] {
             let eased = Curve::bezier(0.1, 0.0, 0.9, 1.0).ease(x) * 10.0;
-            assert_eq!(sample(&c, x, translate)[0], eased, "at {x}");
+            assert!((sample(&c, x, translate)[0] - eased).abs() < 1e-3, "at {x}");
         }
+        assert_eq!(sample(&c, 1.0, translate)[0], 10.0);
+        assert_eq!(c.keys(&c.channels[translate]).count(), 2, "pieces are not keys");
         assert!(c.keys_bone(Property::Rotate, 3) && c.keys_bone(Property::Translate, 2));
         assert!(
             !c.keys_bone(Property::Rotate, 2)
                 && !c.keys_bone(Property::Scale, 3)
                 && !c.keys_bone(Property::Rotate, 200)
         );
+    }
+
+    #[test]
+    fn a_curve_without_pieces_is_solved() {
+        // Time stands still halfway (x1 = 1, x2 = 0): no polynomial follows this curve.
+        let curve = Curve::bezier(1.0, 0.2, 0.0, 0.9);
+        let key = |time, value, curve| Key { time, value: [value, 0.0], curve };
+        let mut c = BoneChannels::default();
+        c.push(0, Property::Translate, &[key(0.0, 0.0, curve), key(2.0, 10.0, Curve::Linear)]);
+        c.finish();
+        for x in [0.1, 0.45, 0.5, 0.55, 0.9] {
+            assert_eq!(sample(&c, 2.0 * x, 0)[0], curve.ease(x) * 10.0, "at {x}");
+        }
     }
 
     #[test]

@@ -1,5 +1,3 @@
-use gelenk_lanes::F4;
-
 /// How a value moves from one key to the next.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Curve {
@@ -154,12 +152,6 @@ impl Shape {
         self.refine(x)
     }
 
-    /// Whether two Newton steps from the table's guess solve for the parameter
-    /// ([`Shape::refine`]); if not, [`Shape::solve`] does.
-    pub(crate) fn steady(&self) -> bool {
-        self.steady
-    }
-
     /// The table's first guess of the parameter at time fraction `x` in [0, 1]; for a
     /// shape with x(s) = s exactly `x`.
     #[inline]
@@ -175,31 +167,6 @@ impl Shape {
     pub(crate) fn refine(&self, x: f32) -> f32 {
         let step = |s: f32| (s - (self.x.at(s) - x) / self.x.slope(s)).clamp(0.0, 1.0);
         step(step(self.guess(x)))
-    }
-
-    /// [`Shape::refine`] of four shapes at four time fractions, in SIMD lanes with the same
-    /// arithmetic (for an unsteady shape a lane's result is meaningless).
-    #[inline(always)]
-    pub(crate) fn refine4(shapes: [&Shape; 4], x: F4) -> F4 {
-        let at = x.mul(F4::splat(GUESSES as f32));
-        // `at` is in [0, GUESSES]: truncation is the scalar conversion.
-        let last = F4::splat((GUESSES - 1) as f32);
-        let i = at.trunc().to_f32();
-        let i = i.or_where(last.lt(i), last);
-        let index = i.to_array().map(|i| i as usize);
-        let g0 = F4::new(std::array::from_fn(|l| shapes[l].guesses[index[l]]));
-        let g1 = F4::new(std::array::from_fn(|l| shapes[l].guesses[index[l] + 1]));
-        let guess = g0.add(g1.sub(g0).mul(at.sub(i)));
-        let lanes = |f: fn(&Shape) -> f32| F4::new(shapes.map(f));
-        let (a, b, c) = (lanes(|s| s.x.a), lanes(|s| s.x.b), lanes(|s| s.x.c));
-        // As `Cubic::slope` groups it: (3a · s + 2b) · s + c.
-        let (a3, b2) = (F4::splat(3.0).mul(a), F4::splat(2.0).mul(b));
-        let step = |s: F4| {
-            let time = a.mul(s).add(b).mul(s).add(c).mul(s);
-            let slope = a3.mul(s).add(b2).mul(s).add(c);
-            s.sub(time.sub(x).div(slope)).clamp(0.0, 1.0)
-        };
-        step(step(guess))
     }
 
     /// Newton's method from `s`, then bisection if the slope is too flat to converge.
@@ -236,6 +203,11 @@ impl Shape {
     /// The time coordinate at parameter `s` (for tests of the solver).
     pub fn time_at(&self, s: f32) -> f32 {
         self.x.at(s)
+    }
+
+    /// The time and value coordinates as `[a, b, c]` of `((a·s + b)·s + c)·s`.
+    pub(crate) fn cubics(&self) -> ([f32; 3], [f32; 3]) {
+        ([self.x.a, self.x.b, self.x.c], [self.y.a, self.y.b, self.y.c])
     }
 }
 
@@ -292,20 +264,6 @@ mod tests {
             prop_assert!(s_lo <= s_hi + 1e-6, "s({lo}) = {s_lo} > s({hi}) = {s_hi}");
             prop_assert!((b.time_at(s_lo) - lo).abs() < 1e-4);
             prop_assert!((b.time_at(s_hi) - hi).abs() < 1e-4);
-        }
-
-        #[test]
-        fn four_lanes_refine_as_one(
-            curves in proptest::array::uniform4((0.0f32..=1.0, -1.0f32..2.0, 0.0f32..=1.0, -1.0f32..2.0)),
-            x in proptest::array::uniform4(0.0f32..=1.0),
-        ) {
-            let shapes = curves.map(|(x1, y1, x2, y2)| Shape::of(&Curve::bezier(x1, y1, x2, y2)));
-            let lanes = Shape::refine4(std::array::from_fn(|l| &shapes[l]), F4::new(x)).to_array();
-            for l in 0..4 {
-                if shapes[l].steady {
-                    prop_assert_eq!(lanes[l].to_bits(), shapes[l].refine(x[l]).to_bits());
-                }
-            }
         }
 
         #[test]

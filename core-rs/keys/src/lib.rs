@@ -3,6 +3,7 @@
 
 mod channels;
 mod curve;
+mod pieces;
 
 pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};
 pub use curve::{Bezier, Curve, Shape};

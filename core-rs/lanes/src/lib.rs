@@ -323,13 +323,3 @@ mod backend {
 }
 
 pub use backend::{F4, I4, M4};
-
-impl F4 {
-    /// [`f32::clamp`] lane by lane (NaN stays NaN, −0 stays −0).
-    #[inline(always)]
-    pub fn clamp(self, lo: f32, hi: f32) -> Self {
-        let (lo, hi) = (F4::splat(lo), F4::splat(hi));
-        let low = self.or_where(self.lt(lo), lo);
-        low.or_where(hi.lt(low), hi)
-    }
-}
