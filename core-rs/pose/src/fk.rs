@@ -84,6 +84,8 @@ pub(crate) fn update_bone(bones: &[Bone], i: usize, locals: &[Transform], matric
     let (Some(bone), Some(local), Some(&[a, b, c, d])) = (bones.get(i), locals.get(i), matrices.get(i)) else {
         return;
     };
+    // The parent by reference: a copy would be built in memory, and reading it back
+    // right after the parent's numbers were written stalls.
     let w = match bone.parent.and_then(|p| world.get(p)) {
         None => Affine { a, b, c, d, x: local.x, y: local.y },
         Some(p) => {
@@ -99,19 +101,35 @@ pub(crate) fn update_bone(bones: &[Bone], i: usize, locals: &[Transform], matric
                     y,
                 },
                 Inherit::OnlyTranslation => Affine { a, b, c, d, x, y },
-                inherit => child_world(p, local, inherit),
+                inherit => {
+                    let parent = *p;
+                    return rare_bone(&parent, local, inherit, world.get_mut(i));
+                }
             }
         }
     };
-    // Validated numbers keep every pose finite in practice; a pathological chain (many
-    // huge scales) would overflow, and then the bone collapses instead of spreading NaN
-    // to the renderer and to callers.
     if let Some(out) = world.get_mut(i) {
-        *out = w;
-        if !w.is_finite() {
-            *out = bytemuck::Zeroable::zeroed();
-        }
+        store(out, w);
     }
+}
+
+/// [`update_bone`] for the inherit modes that need more than a product, out of line so
+/// that the common bone's transform stays in registers.
+#[inline(never)]
+fn rare_bone(parent: &Affine, local: &Transform, inherit: Inherit, out: Option<&mut Affine>) {
+    if let Some(out) = out {
+        store(out, child_world(parent, local, inherit));
+    }
+}
+
+/// Writes a world transform, number by number (written whole, a wasm engine builds it in
+/// memory first and reads it back in pieces, which stalls). Validated numbers keep every
+/// pose finite in practice; a pathological chain (many huge scales) would overflow, and
+/// then the bone collapses instead of spreading NaN to the renderer and to callers.
+#[inline(always)]
+fn store(out: &mut Affine, w: Affine) {
+    let w = if w.is_finite() { w } else { bytemuck::Zeroable::zeroed() };
+    (out.a, out.b, out.c, out.d, out.x, out.y) = (w.a, w.b, w.c, w.d, w.x, w.y);
 }
 
 #[cfg(test)]
