@@ -147,6 +147,9 @@ pub struct BoneChannels {
     one_step: bool,
     /// Whether some channel keys a part of a vector property (most animations key none).
     parts: bool,
+    /// Whether some key's curve parameter is solved for when sampled (a Bézier without
+    /// pieces; most animations have none).
+    solves: bool,
 }
 
 /// A key as sampling reads it, with its segment to the next key.
@@ -258,6 +261,7 @@ impl BoneChannels {
     pub fn finish(&mut self) {
         gelenk_sort::sort_by_key(&mut self.channels, |c| (c.property, c.bone));
         self.parts = self.channels.iter().any(|c| c.property.whole().0 != c.property);
+        self.solves = self.keys.iter().any(|k| k.solve != 0);
         for (i, p) in Property::ALL.iter().enumerate() {
             self.starts[i + 1] = self.channels.partition_point(|c| c.property <= *p);
         }
@@ -392,6 +396,29 @@ impl BoneChannels {
         values: &mut [[f32; 2]],
         solve: &mut [Pending],
     ) {
+        if self.solves {
+            let pending = self.first_pass::<true>(time, selection, values, solve);
+            for p in &solve[..pending] {
+                let key = &self.keys[p.key as usize];
+                let shape = &self.shapes[key.solve as usize];
+                values[p.index as usize] = key.at(shape.solve(p.x, shape.guess(p.x)));
+            }
+        } else {
+            self.first_pass::<false>(time, selection, values, solve);
+        }
+    }
+
+    /// Samples every selected channel as if its curve parameter were the time fraction;
+    /// with `SOLVES`, lists the channels whose key needs it solved for in `solve`, and
+    /// returns how many.
+    #[inline(always)]
+    fn first_pass<const SOLVES: bool>(
+        &self,
+        time: f32,
+        selection: impl Iterator<Item = usize>,
+        values: &mut [[f32; 2]],
+        solve: &mut [Pending],
+    ) -> usize {
         let at = self.at(time);
         let mut pending = 0;
         for index in selection {
@@ -403,14 +430,12 @@ impl BoneChannels {
             // length, the channel count, for which `values` has room (`Samples::reserve`).
             let (key, value) = unsafe { (self.keys.get_unchecked(k), values.get_unchecked_mut(index)) };
             *value = key.at(x);
-            solve[pending] = Pending { index: index as u32, key: k as u32, x };
-            pending += usize::from(key.solve != 0);
+            if SOLVES {
+                solve[pending] = Pending { index: index as u32, key: k as u32, x };
+                pending += usize::from(key.solve != 0);
+            }
         }
-        for p in &solve[..pending] {
-            let key = &self.keys[p.key as usize];
-            let shape = &self.shapes[key.solve as usize];
-            values[p.index as usize] = key.at(shape.solve(p.x, shape.guess(p.x)));
-        }
+        pending
     }
 
     /// The key at or before `time` from a grid entry `k` of a channel, and the clamped
@@ -440,7 +465,9 @@ impl KeyPoint {
     #[inline(always)]
     fn at(&self, s: f32) -> [f32; 2] {
         let [a, b, c, d, e] = self.ease;
-        let e = ((((a * s + b) * s + c) * s + d) * s + e) * s;
+        // Estrin's scheme: fewer multiplications in a row than Horner's.
+        let s2 = s * s;
+        let e = s * ((e + d * s) + s2 * ((c + b * s) + s2 * a));
         [self.value[0] + self.delta[0] * e, self.value[1] + self.delta[1] * e]
     }
 }
@@ -608,8 +635,9 @@ mod tests {
         let mut c = BoneChannels::default();
         c.push(0, Property::Translate, &[key(0.0, 0.0, curve), key(2.0, 10.0, Curve::Linear)]);
         c.finish();
+        assert!(c.solves);
         for x in [0.1, 0.45, 0.5, 0.55, 0.9] {
-            assert_eq!(sample(&c, 2.0 * x, 0)[0], curve.ease(x) * 10.0, "at {x}");
+            assert!((sample(&c, 2.0 * x, 0)[0] - curve.ease(x) * 10.0).abs() < 1e-5, "at {x}");
         }
     }
 
