@@ -5,7 +5,7 @@
 //! with itself, which leaves it unchanged.
 
 use crate::sample::{lerp, lerp_angle};
-use gelenk_model::{Bone, BoneChannels, Property, Samples, Transform};
+use gelenk_model::{BoneChannels, Property, Samples, Transform};
 
 /// An animation's bone channels and their values sampled at one time (in a mask).
 pub(crate) type Sampled<'a> = (&'a BoneChannels, &'a Samples);
@@ -15,8 +15,6 @@ trait Field<const N: usize> {
     const PROPERTY: Property;
     fn get(t: &Transform) -> [f32; N];
     fn set(t: &mut Transform, v: [f32; N]);
-    /// The pose's value from the setup value and a channel's value.
-    fn absolute(setup: &Transform, keyed: [f32; N]) -> [f32; N];
     /// One component from `a` towards `b` by `x`, as `lerp_transform` mixes it.
     fn mix(a: f32, b: f32, x: f32) -> f32;
 }
@@ -34,9 +32,6 @@ impl Field<1> for Rotate {
     fn set(t: &mut Transform, [r]: [f32; 1]) {
         t.rotation = r;
     }
-    fn absolute(setup: &Transform, [r]: [f32; 1]) -> [f32; 1] {
-        [setup.rotation + r]
-    }
     fn mix(a: f32, b: f32, x: f32) -> f32 {
         lerp_angle(a, b, x)
     }
@@ -49,9 +44,6 @@ impl Field<2> for Translate {
     }
     fn set(t: &mut Transform, [x, y]: [f32; 2]) {
         (t.x, t.y) = (x, y);
-    }
-    fn absolute(setup: &Transform, [x, y]: [f32; 2]) -> [f32; 2] {
-        [setup.x + x, setup.y + y]
     }
     fn mix(a: f32, b: f32, x: f32) -> f32 {
         lerp(a, b, x)
@@ -66,9 +58,6 @@ impl Field<2> for Scale {
     fn set(t: &mut Transform, [x, y]: [f32; 2]) {
         (t.scale_x, t.scale_y) = (x, y);
     }
-    fn absolute(setup: &Transform, [x, y]: [f32; 2]) -> [f32; 2] {
-        [setup.scale_x * x, setup.scale_y * y]
-    }
     fn mix(a: f32, b: f32, x: f32) -> f32 {
         lerp(a, b, x)
     }
@@ -82,9 +71,6 @@ impl Field<2> for Shear {
     fn set(t: &mut Transform, [x, y]: [f32; 2]) {
         (t.shear_x, t.shear_y) = (x, y);
     }
-    fn absolute(setup: &Transform, [x, y]: [f32; 2]) -> [f32; 2] {
-        [setup.shear_x + x, setup.shear_y + y]
-    }
     fn mix(a: f32, b: f32, x: f32) -> f32 {
         lerp_angle(a, b, x)
     }
@@ -92,7 +78,7 @@ impl Field<2> for Shear {
 
 /// One value of a vector property, keyed as a part of its own.
 macro_rules! part {
-    ($name:ident, $field:ident, $absolute:expr, $mix:ident) => {
+    ($name:ident, $field:ident, $mix:ident) => {
         struct $name;
         impl Field<1> for $name {
             const PROPERTY: Property = Property::$name;
@@ -102,9 +88,6 @@ macro_rules! part {
             fn set(t: &mut Transform, [v]: [f32; 1]) {
                 t.$field = v;
             }
-            fn absolute(setup: &Transform, [v]: [f32; 1]) -> [f32; 1] {
-                [$absolute(setup.$field, v)]
-            }
             fn mix(a: f32, b: f32, x: f32) -> f32 {
                 $mix(a, b, x)
             }
@@ -112,12 +95,12 @@ macro_rules! part {
     };
 }
 
-part!(TranslateX, x, |s: f32, v: f32| s + v, lerp);
-part!(TranslateY, y, |s: f32, v: f32| s + v, lerp);
-part!(ScaleX, scale_x, |s: f32, v: f32| s * v, lerp);
-part!(ScaleY, scale_y, |s: f32, v: f32| s * v, lerp);
-part!(ShearX, shear_x, |s: f32, v: f32| s + v, lerp_angle);
-part!(ShearY, shear_y, |s: f32, v: f32| s + v, lerp_angle);
+part!(TranslateX, x, lerp);
+part!(TranslateY, y, lerp);
+part!(ScaleX, scale_x, lerp);
+part!(ScaleY, scale_y, lerp);
+part!(ShearX, shear_x, lerp_angle);
+part!(ShearY, shear_y, lerp_angle);
 
 /// Calls `$pass::<N, Field>($args)` for every field, the parts only where `$parts`.
 macro_rules! each_field {
@@ -138,8 +121,8 @@ macro_rules! each_field {
 }
 
 /// Sets the keyed fields of the sampled bones to the animation's values.
-pub(crate) fn apply(animation: Sampled<'_>, setup: &[Bone], pose: &mut [Transform]) {
-    each_field!(animation.0.has_parts(), apply_field(animation, setup, pose));
+pub(crate) fn apply(animation: Sampled<'_>, pose: &mut [Transform]) {
+    each_field!(animation.0.has_parts(), apply_field(animation, pose));
 }
 
 /// A channel's value as `N` components.
@@ -147,10 +130,10 @@ fn first<const N: usize>(v: [f32; 2]) -> [f32; N] {
     std::array::from_fn(|k| v[k])
 }
 
-fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, setup: &[Bone], pose: &mut [Transform]) {
+fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, pose: &mut [Transform]) {
     samples.each(channels, F::PROPERTY, |i, value| {
-        if let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) {
-            F::set(bone, F::absolute(&s.setup, first(value)));
+        if let Some(bone) = pose.get_mut(i) {
+            F::set(bone, first(value));
         }
     });
 }
@@ -159,9 +142,9 @@ fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, se
 /// `current`), each over the pose below it (what `pose` holds). Both must be sampled
 /// with the same mask. All of the old animation's values go in before the new one's: a
 /// value may be keyed whole in one and as a part in the other.
-pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, setup: &[Bone], pose: &mut [Transform]) {
-    each_field!(from.0.has_parts(), crossfade_from(from, current, m, setup, pose));
-    each_field!(current.0.has_parts(), crossfade_into(current, m, setup, pose));
+pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, pose: &mut [Transform]) {
+    each_field!(from.0.has_parts(), crossfade_from(from, current, m, pose));
+    each_field!(current.0.has_parts(), crossfade_into(current, m, pose));
 }
 
 /// The old animation's values; where the new one does not key a value, the mix towards
@@ -170,14 +153,13 @@ fn crossfade_from<const N: usize, F: Field<N>>(
     from: Sampled<'_>,
     current: Sampled<'_>,
     m: f32,
-    setup: &[Bone],
     pose: &mut [Transform],
 ) {
     from.1.each(from.0, F::PROPERTY, |i, value| {
-        let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) else {
+        let Some(bone) = pose.get_mut(i) else {
             return;
         };
-        let value = F::absolute(&s.setup, first(value));
+        let value: [f32; N] = first(value);
         let below = F::get(bone);
         // Selects, not jumps: which values both animations key follows no pattern.
         F::set(
@@ -195,12 +177,12 @@ fn crossfade_from<const N: usize, F: Field<N>>(
 }
 
 /// The new animation's values, mixed with the old one's (or the pose below).
-fn crossfade_into<const N: usize, F: Field<N>>(current: Sampled<'_>, m: f32, setup: &[Bone], pose: &mut [Transform]) {
+fn crossfade_into<const N: usize, F: Field<N>>(current: Sampled<'_>, m: f32, pose: &mut [Transform]) {
     current.1.each(current.0, F::PROPERTY, |i, value| {
-        let (Some(s), Some(bone)) = (setup.get(i), pose.get_mut(i)) else {
+        let Some(bone) = pose.get_mut(i) else {
             return;
         };
-        let value = F::absolute(&s.setup, first(value));
+        let value: [f32; N] = first(value);
         let old = F::get(bone);
         F::set(bone, std::array::from_fn(|k| F::mix(old[k], value[k], m)));
     });

@@ -168,7 +168,7 @@ pub fn apply_animation(
     samples: &mut Samples,
 ) {
     animation.bones.sample_into(time, mask.0, samples);
-    crate::bones::apply((&animation.bones, samples), &doc.bones, &mut pose.bones);
+    crate::bones::apply((&animation.bones, samples), &mut pose.bones);
     for timeline in &animation.slots {
         let Some(slot) = doc.slots.get(timeline.slot) else {
             continue;

@@ -397,7 +397,7 @@ impl Mixer {
                             let [fs, cs] = &mut s.samples;
                             fa.bones.sample_into(ft, mask.0, fs);
                             ca.bones.sample_into(ct, mask.0, cs);
-                            bones::crossfade((&fa.bones, fs), (&ca.bones, cs), m, &doc.bones, &mut pose.bones);
+                            bones::crossfade((&fa.bones, fs), (&ca.bones, cs), m, &mut pose.bones);
                         }
                         _ => {
                             s.result.copy_from(pose);

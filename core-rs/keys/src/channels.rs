@@ -112,6 +112,15 @@ pub fn round(x: f32) -> f32 {
 }
 
 impl Property {
+    /// The pose's values from the property's setup values and keyed ones: a scale factor
+    /// multiplies, the rest add.
+    pub fn absolute(self, setup: [f32; 2], keyed: [f32; 2]) -> [f32; 2] {
+        match self.whole().0 {
+            Property::Scale => [setup[0] * keyed[0], setup[1] * keyed[1]],
+            _ => [setup[0] + keyed[0], setup[1] + keyed[1]],
+        }
+    }
+
     /// Whether the values are angles, which interpolate along the shorter arc.
     pub fn is_angle(self) -> bool {
         matches!(self, Property::Rotate | Property::Shear | Property::ShearX | Property::ShearY)
@@ -207,8 +216,10 @@ struct At<'a> {
 }
 
 impl BoneChannels {
-    /// Adds a channel from keys sorted by time; a channel without keys is left out.
-    pub fn push(&mut self, bone: usize, property: Property, keys: &[Key<[f32; 2]>]) {
+    /// Adds a channel from keys sorted by time; a channel without keys is left out. Keyed
+    /// values are offsets from (for scale factors of) the property's `setup` values on
+    /// the bone; the channel holds the pose's values (see [`Property::absolute`]).
+    pub fn push(&mut self, bone: usize, property: Property, keys: &[Key<[f32; 2]>], setup: [f32; 2]) {
         let Some(last) = keys.last() else {
             return;
         };
@@ -217,10 +228,11 @@ impl BoneChannels {
         }
         let first = self.keys.len();
         let change = |a: f32, b: f32| if property.is_angle() { wrap_degrees(b - a) } else { b - a };
+        let value = |k: &Key<[f32; 2]>| property.absolute(setup, k.value);
         for (i, k) in keys.iter().enumerate() {
             let next = keys.get(i + 1);
             let next_time = next.map_or(f32::INFINITY, |n| n.time);
-            let next_value = next.map_or(k.value, |n| n.value);
+            let (this_value, next_value) = (value(k), next.map_or(value(k), value));
             // Named curves share one shape each; every Bézier key has its own.
             let shape = NAMED.iter().position(|c| *c == k.curve).unwrap_or_else(|| {
                 self.shapes.push(Shape::of(&k.curve));
@@ -231,8 +243,8 @@ impl BoneChannels {
             let key = KeyPoint {
                 time: k.time,
                 inverse_gap: if next_time > k.time { 1.0 / (next_time - k.time) } else { 0.0 },
-                value: k.value,
-                delta: [change(k.value[0], next_value[0]), change(k.value[1], next_value[1])],
+                value: this_value,
+                delta: [change(this_value[0], next_value[0]), change(this_value[1], next_value[1])],
                 ease: [0.0, 0.0, a, b, c],
                 shape: shape as u32,
                 solve: 0,
@@ -248,7 +260,7 @@ impl BoneChannels {
         self.keys.push(KeyPoint {
             time: f32::INFINITY,
             inverse_gap: 0.0,
-            value: last.value,
+            value: value(last),
             delta: [0.0; 2],
             ease: [0.0; 5],
             shape: 0,
@@ -543,9 +555,9 @@ mod tests {
         let keys: Vec<Key<[f32; 2]>> =
             keys.iter().map(|&(time, v)| Key { time, value: [v, -v], curve: Curve::Linear }).collect();
         let mut c = BoneChannels::default();
-        c.push(0, Property::Translate, &keys);
+        c.push(0, Property::Translate, &keys, [0.0; 2]);
         for bone in 1..=single {
-            c.push(bone, Property::Rotate, &[Key { time: 0.0, value: [1.0, 0.0], curve: Curve::Linear }]);
+            c.push(bone, Property::Rotate, &[Key { time: 0.0, value: [1.0, 0.0], curve: Curve::Linear }], [0.0; 2]);
         }
         c.finish();
         c
@@ -603,11 +615,12 @@ mod tests {
     fn angles_take_the_shorter_arc_and_curves_ease() {
         let key = |time, value, curve| Key { time, value: [value, 0.0], curve };
         let mut c = BoneChannels::default();
-        c.push(3, Property::Rotate, &[key(0.0, 170.0, Curve::Linear), key(1.0, -170.0, Curve::Linear)]);
+        c.push(3, Property::Rotate, &[key(0.0, 170.0, Curve::Linear), key(1.0, -170.0, Curve::Linear)], [0.0; 2]);
         c.push(
             2,
             Property::Translate,
             &[key(0.0, 0.0, Curve::bezier(0.1, 0.0, 0.9, 1.0)), key(1.0, 10.0, Curve::Linear)],
+            [0.0; 2],
         );
         c.finish();
         let (rotate, translate) = (c.group(Property::Rotate).start, c.group(Property::Translate).start);
@@ -633,12 +646,25 @@ mod tests {
         let curve = Curve::bezier(1.0, 0.2, 0.0, 0.9);
         let key = |time, value, curve| Key { time, value: [value, 0.0], curve };
         let mut c = BoneChannels::default();
-        c.push(0, Property::Translate, &[key(0.0, 0.0, curve), key(2.0, 10.0, Curve::Linear)]);
+        c.push(0, Property::Translate, &[key(0.0, 0.0, curve), key(2.0, 10.0, Curve::Linear)], [0.0; 2]);
         c.finish();
         assert!(c.solves);
         for x in [0.1, 0.45, 0.5, 0.55, 0.9] {
             assert!((sample(&c, 2.0 * x, 0)[0] - curve.ease(x) * 10.0).abs() < 1e-5, "at {x}");
         }
+    }
+
+    #[test]
+    fn channels_hold_the_poses_values() {
+        let key = |time, value: [f32; 2]| Key { time, value, curve: Curve::Linear };
+        let mut c = BoneChannels::default();
+        c.push(0, Property::Scale, &[key(0.0, [1.0, 1.0]), key(1.0, [1.5, 0.5])], [2.0, 4.0]);
+        c.push(0, Property::Rotate, &[key(0.0, [10.0, 0.0]), key(1.0, [30.0, 0.0])], [170.0, 0.0]);
+        c.finish();
+        let (scale, rotate) = (c.group(Property::Scale).start, c.group(Property::Rotate).start);
+        assert_eq!(sample(&c, 0.5, scale), [2.5, 3.0], "setup × keyed factor");
+        assert_eq!(sample(&c, 0.5, rotate)[0], 190.0, "setup + keyed angle");
+        assert_eq!(c.keys(&c.channels[rotate]).map(|k| k.1[0]).collect::<Vec<_>>(), [180.0, 200.0]);
     }
 
     #[test]

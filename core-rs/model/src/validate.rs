@@ -138,7 +138,7 @@ impl<'a> Validator<'a> {
                     ik: &ik_index,
                     transform: &transform_index,
                 };
-                self.animation(a, &names, &events, &skins)
+                self.animation(a, &names, &events, &skins, &bones)
             })
             .collect();
         let blend_spaces = self.blend_spaces(&animation_index);
@@ -601,7 +601,7 @@ impl<'a> Validator<'a> {
     fn push_vector_keys(
         &mut self,
         channels: &mut BoneChannels,
-        (bone, property): (usize, Property),
+        (bone, property, setup): (usize, Property, &Transform),
         path: &str,
         keys: &[FileVectorKey],
     ) {
@@ -628,13 +628,13 @@ impl<'a> Validator<'a> {
         };
         match property.parts() {
             Some([x, y]) if keys.iter().any(|k| k.value.1 != k.curve) => {
-                channels.push(bone, x, &part(|v| v[0], false));
-                channels.push(bone, y, &part(|v| v[1], true));
+                channels.push(bone, x, &part(|v| v[0], false), setup_values(setup, x));
+                channels.push(bone, y, &part(|v| v[1], true), setup_values(setup, y));
             }
             _ => {
                 let whole: Vec<Key<[f32; 2]>> =
                     keys.iter().map(|k| Key { time: k.time, value: k.value.0, curve: k.curve }).collect();
-                channels.push(bone, property, &whole);
+                channels.push(bone, property, &whole, setup_values(setup, property));
             }
         }
     }
@@ -679,6 +679,7 @@ impl<'a> Validator<'a> {
         names: &Names<'_>,
         events: &[EventDef],
         skins: &[Skin],
+        setup: &[Bone],
     ) -> Animation {
         let base = format!("animations.{}", anim.name);
         let mut bones = BoneChannels::default();
@@ -693,13 +694,14 @@ impl<'a> Validator<'a> {
                 .into_iter()
                 .map(|k| Key { time: k.time, value: [k.value, 0.0], curve: k.curve })
                 .collect();
-            bones.push(bone, Property::Rotate, &rotate);
+            let setup = setup.get(bone).map_or(Transform::default(), |b| b.setup);
+            bones.push(bone, Property::Rotate, &rotate, setup_values(&setup, Property::Rotate));
             for (property, name, keys) in [
                 (Property::Translate, "translate", &t.translate),
                 (Property::Scale, "scale", &t.scale),
                 (Property::Shear, "shear", &t.shear),
             ] {
-                self.push_vector_keys(&mut bones, (bone, property), &format!("{path}.{name}"), keys);
+                self.push_vector_keys(&mut bones, (bone, property, &setup), &format!("{path}.{name}"), keys);
             }
         }
         bones.finish();
@@ -994,4 +996,20 @@ fn time_order(times: &[f32]) -> Vec<usize> {
 fn total_order(x: f32) -> i32 {
     let bits = x.to_bits() as i32;
     bits ^ (((bits >> 31) as u32) >> 1) as i32
+}
+
+/// The setup values of a bone that `property` keys (the second 0 for a single value).
+fn setup_values(t: &Transform, property: Property) -> [f32; 2] {
+    match property {
+        Property::Rotate => [t.rotation, 0.0],
+        Property::Translate => [t.x, t.y],
+        Property::Scale => [t.scale_x, t.scale_y],
+        Property::Shear => [t.shear_x, t.shear_y],
+        Property::TranslateX => [t.x, 0.0],
+        Property::TranslateY => [t.y, 0.0],
+        Property::ScaleX => [t.scale_x, 0.0],
+        Property::ScaleY => [t.scale_y, 0.0],
+        Property::ShearX => [t.shear_x, 0.0],
+        Property::ShearY => [t.shear_y, 0.0],
+    }
 }
