@@ -78,9 +78,16 @@ pub(crate) fn local_matrix(local: &Transform) -> Matrix {
 
 /// Bone `i`'s world transform from its parent's (none for a root), its local transform and
 /// that transform's matrix: [`child_world`] (or [`Affine::from_local`] for a root), with
-/// the matrix computed beforehand.
+/// the matrix computed beforehand. `CHECKED`: a transform that overflowed collapses to
+/// zero (see [`store`]); unchecked, the caller looks for overflow afterwards.
 #[inline(always)]
-pub(crate) fn update_bone(bones: &[Bone], i: usize, locals: &[Transform], matrices: &[Matrix], world: &mut [Affine]) {
+pub(crate) fn update_bone<const CHECKED: bool>(
+    bones: &[Bone],
+    i: usize,
+    locals: &[Transform],
+    matrices: &[Matrix],
+    world: &mut [Affine],
+) {
     let (Some(bone), Some(local), Some(&[a, b, c, d])) = (bones.get(i), locals.get(i), matrices.get(i)) else {
         return;
     };
@@ -109,7 +116,13 @@ pub(crate) fn update_bone(bones: &[Bone], i: usize, locals: &[Transform], matric
         }
     };
     if let Some(out) = world.get_mut(i) {
-        store(out, w);
+        if CHECKED {
+            store(out, w);
+        } else {
+            // Number by number: written whole, a wasm engine builds the transform in
+            // memory first and reads it back in pieces, which stalls.
+            (out.a, out.b, out.c, out.d, out.x, out.y) = (w.a, w.b, w.c, w.d, w.x, w.y);
+        }
     }
 }
 
@@ -122,10 +135,10 @@ fn rare_bone(parent: &Affine, local: &Transform, inherit: Inherit, out: Option<&
     }
 }
 
-/// Writes a world transform, number by number (written whole, a wasm engine builds it in
-/// memory first and reads it back in pieces, which stalls). Validated numbers keep every
-/// pose finite in practice; a pathological chain (many huge scales) would overflow, and
-/// then the bone collapses instead of spreading NaN to the renderer and to callers.
+/// Writes a world transform, number by number (as [`update_bone`] does). Validated numbers
+/// keep every pose finite in practice; a pathological chain (many huge scales) would
+/// overflow, and then the bone collapses instead of spreading NaN to the renderer and to
+/// callers.
 #[inline(always)]
 fn store(out: &mut Affine, w: Affine) {
     let w = if w.is_finite() { w } else { bytemuck::Zeroable::zeroed() };

@@ -134,10 +134,30 @@ impl Instance {
     /// transform constraints (after their bones updated, before the bones below them).
     pub fn update(&mut self, doc: &Document) {
         self.mixer.apply(doc, &mut self.local);
+        self.solve::<false>(doc);
+        // Overflow is looked for once over the whole pose, not bone by bone: validated
+        // numbers keep every pose finite in practice. Where a pathological chain (many huge
+        // scales) overflowed, the pose is solved again with every bone that overflows
+        // collapsing, instead of spreading NaN to the cloth, the renderer and callers.
+        let finite = bytemuck::cast_slice::<Affine, f32>(&self.world).iter().fold(true, |all, v| all & v.is_finite());
+        if !finite {
+            self.mixer.apply(doc, &mut self.local);
+            self.solve::<true>(doc);
+        }
+        let dt = std::mem::take(&mut self.cloth_time);
+        for run in &mut self.cloth {
+            run.step(doc, &self.world, dt);
+        }
+    }
+
+    /// The update list over the local pose (see [`fk::update_bone`] for `CHECKED`).
+    fn solve<const CHECKED: bool>(&mut self, doc: &Document) {
         fk::local_matrices(&self.local.bones, &mut self.matrices);
         for step in &doc.steps {
             match *step {
-                Step::Bone(i) => fk::update_bone(&doc.bones, i, &self.local.bones, &self.matrices, &mut self.world),
+                Step::Bone(i) => {
+                    fk::update_bone::<CHECKED>(&doc.bones, i, &self.local.bones, &self.matrices, &mut self.world)
+                }
                 Step::Ik(c) => {
                     let Some(constraint) = doc.ik.get(c) else { continue };
                     let target = self
@@ -177,10 +197,6 @@ impl Instance {
                     );
                 }
             }
-        }
-        let dt = std::mem::take(&mut self.cloth_time);
-        for run in &mut self.cloth {
-            run.step(doc, &self.world, dt);
         }
     }
 

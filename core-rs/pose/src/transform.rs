@@ -54,7 +54,7 @@ pub(crate) fn apply(
             if let Some(m) = matrices.get_mut(b) {
                 *m = fk::local_matrix(bone);
             }
-            fk::update_bone(bones, b, local, matrices, world);
+            fk::update_bone::<true>(bones, b, local, matrices, world);
         }
     } else {
         let Some(&target) = world.get(constraint.target) else { return };

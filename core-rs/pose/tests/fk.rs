@@ -197,3 +197,28 @@ fn no_scale_or_reflection_ignores_a_mirrored_parent() {
     assert!(reflected.a * reflected.d - reflected.b * reflected.c < 0.0);
     assert!(unreflected.a * unreflected.d - unreflected.b * unreflected.c > 0.0);
 }
+
+#[test]
+fn a_chain_that_overflows_collapses_from_the_first_bone_that_does() {
+    // Ten bones scaling by 1e6 each (the most validation allows): the seventh reaches
+    // 1e42, beyond f32; it and every bone below it collapse to zero, the rest pose as ever.
+    let bones: Vec<RandomBone> = (0..10usize)
+        .map(|i| RandomBone {
+            parent: i.checked_sub(1),
+            x: 1.0,
+            y: 0.0,
+            rotation: 0.0,
+            scale_x: 1e6,
+            scale_y: 1e6,
+            shear_x: 0.0,
+            shear_y: 0.0,
+        })
+        .collect();
+    let instance = Instance::new(&document(&bones, "normal"));
+    assert!(instance.world_buffer().iter().all(|v| v.is_finite()));
+    for (i, w) in instance.world_transforms().iter().enumerate() {
+        let zero = [w.a, w.b, w.c, w.d, w.x, w.y] == [0.0; 6];
+        assert_eq!(zero, i >= 6, "bone {i}: {w:?}");
+    }
+    assert!((instance.world(5).unwrap().a / 1e36 - 1.0).abs() < 1e-5);
+}
