@@ -12,11 +12,7 @@ pub fn lerp(a: f32, b: f32, x: f32) -> f32 {
 
 /// Rotation from `a` towards `b` along the shorter arc.
 pub fn lerp_angle(a: f32, b: f32, x: f32) -> f32 {
-    if a == b {
-        a
-    } else {
-        a + wrap_degrees(b - a) * x
-    }
+    a + wrap_degrees(b - a) * x
 }
 
 /// Values that keys hold and that interpolate component by component.
