@@ -55,6 +55,12 @@ impl LocalPose {
     /// Copies `other` into `self` without allocating (both sized for one document).
     pub fn copy_from(&mut self, other: &LocalPose) {
         self.bones.clone_from(&other.bones);
+        self.copy_rest_from(other);
+    }
+
+    /// [`LocalPose::copy_from`] of all but the bones: slots, draw order, deforms and
+    /// constraint mixes.
+    pub fn copy_rest_from(&mut self, other: &LocalPose) {
         self.slots.clone_from(&other.slots);
         self.draw_order.clone_from(&other.draw_order);
         self.deform.clone_from(&other.deform);

@@ -128,6 +128,9 @@ pub struct Mixer {
     parameters: Vec<f32>,
     events: Vec<MixerEvent>,
     scratch: Scratch,
+    /// Whether the pose the last `apply` wrote may differ from the setup pose outside its
+    /// bones (a layer's animation keys slots, draw order, deforms or constraints).
+    rest_changed: bool,
 }
 
 impl Mixer {
@@ -158,6 +161,7 @@ impl Mixer {
                     .collect(),
                 samples: Default::default(),
             },
+            rest_changed: true,
         };
         let channels = doc.animations.iter().map(|a| a.bones.channels.len()).max().unwrap_or(0);
         for samples in &mut mixer.scratch.samples {
@@ -363,10 +367,28 @@ impl Mixer {
         }
     }
 
-    /// Writes the mixed pose into `pose`, starting from the setup pose.
+    /// Writes the mixed pose into `pose`, starting from the setup pose. `pose` is a setup
+    /// pose or what this mixer's last `apply` wrote: its slots, draw order, deforms and
+    /// constraint mixes are reset only when a layer may have changed them since (most
+    /// frames change bones only, and copying the rest was most of the copying).
     pub fn apply(&mut self, doc: &Document, pose: &mut LocalPose) {
         let s = &mut self.scratch;
-        pose.copy_from(&s.setup);
+        let touches_slots = |e: &Entry| match e.source {
+            Source::Animation(i) => s.keys_slots.get(i).copied().unwrap_or(false),
+            Source::BlendSpace(b) => doc.blend_spaces.get(b).is_some_and(|space| {
+                space.points.iter().any(|p| s.keys_slots.get(p.animation).copied().unwrap_or(false))
+            }),
+        };
+        let layer_slots = |layer: &Layer| {
+            let from = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0);
+            layer.current.as_ref().is_some_and(touches_slots) || from.is_some_and(touches_slots)
+        };
+        let rest_changes = self.layers.iter().any(|l| l.weight > 0.0 && layer_slots(l));
+        pose.bones.clone_from(&s.setup.bones);
+        if self.rest_changed || rest_changes {
+            pose.copy_rest_from(&s.setup);
+        }
+        self.rest_changed = rest_changes;
         for layer in &self.layers {
             let Some(current) = &layer.current else {
                 continue;
@@ -376,13 +398,7 @@ impl Mixer {
             }
             let mask = Mask(layer.mask.as_deref());
             let from = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0);
-            let touches_slots = |e: &Entry| match e.source {
-                Source::Animation(i) => s.keys_slots.get(i).copied().unwrap_or(false),
-                Source::BlendSpace(b) => doc.blend_spaces.get(b).is_some_and(|space| {
-                    space.points.iter().any(|p| s.keys_slots.get(p.animation).copied().unwrap_or(false))
-                }),
-            };
-            let slots = touches_slots(current) || from.is_some_and(touches_slots);
+            let slots = layer_slots(layer);
             // At m = 0 the layer shows the old animation, at m = 1 the new one.
             let m = (layer.mix_elapsed / layer.mix_duration.max(f32::MIN_POSITIVE)).clamp(0.0, 1.0);
             let plain = |e: &Entry| matches!(e.source, Source::Animation(_));

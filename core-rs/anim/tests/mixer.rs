@@ -415,6 +415,35 @@ fn a_keyed_blur_interpolates_and_crossfades_like_a_colour() {
 }
 
 #[test]
+fn slots_return_to_the_setup_pose_when_no_layer_keys_them_any_more() {
+    // One pose written frame after frame, as an instance does: after a slot animation
+    // stops, the slot shows its setup radius again, and a bone animation leaves it alone.
+    let file: FileDocument = gelenk_model::json::from_str(
+        r#"{"format":"gelenk","version":1,"bones":[{"name":"root"}],
+            "slots":[{"name":"glow","bone":"root","blur":1}],
+            "animations":[
+              {"name":"pulse","duration":1,"slots":{"glow":{"blur":[{"time":0,"value":5}]}}},
+              {"name":"turn","duration":1,"bones":{"root":{"rotate":[{"time":0,"value":0},{"time":1,"value":90}]}}}]}"#,
+    )
+    .unwrap();
+    let doc = Document::from_file(file, &[]).unwrap();
+    let mut mixer = playing(&doc, Source::Animation(0), true);
+    let mut pose = LocalPose::setup(&doc);
+    mixer.apply(&doc, &mut pose);
+    assert_eq!(pose.slots[0].blur, 5.0);
+    mixer.set(&doc, 0, Source::Animation(1), PlayOptions::default());
+    for frame in 0..3 {
+        mixer.advance(&doc, 0.25);
+        mixer.apply(&doc, &mut pose);
+        assert_eq!(pose.slots[0].blur, 1.0, "frame {frame}");
+        assert!((pose.bones[0].rotation - 22.5 * (frame + 1) as f32).abs() < 1e-4);
+    }
+    mixer.clear(0);
+    mixer.apply(&doc, &mut pose);
+    assert_eq!(pose, LocalPose::setup(&doc));
+}
+
+#[test]
 fn keyed_transform_mixes_interpolate_crossfade_and_add_like_ik_mixes() {
     let file: FileDocument = gelenk_model::json::from_str(
         r#"{"format":"gelenk","version":1,"bones":[{"name":"root"},{"name":"a","parent":"root"},{"name":"t"}],

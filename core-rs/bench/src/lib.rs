@@ -144,6 +144,8 @@ impl<'d> Scenario<'d> {
 
     /// The mixer alone (layers, masks, crossfade into a local pose), without forward
     /// kinematics; together with [`Scenario::update_only`] it splits the update's cost.
+    /// (The scenario keys bones only, so the scratch pose's slots stay the setup's, as
+    /// `Mixer::apply` asks of a pose it did not write last.)
     pub fn apply_only(&mut self) {
         for actor in &mut self.actors {
             actor.instance.mixer_mut().apply(self.doc, &mut actor.scratch);
