@@ -5,7 +5,7 @@
 //! with itself, which leaves it unchanged.
 
 use crate::sample::{lerp, lerp_angle};
-use gelenk_model::{BoneChannels, Property, Samples, Transform};
+use gelenk_model::{BoneChannels, Group, Property, Samples, Transform};
 
 /// An animation's bone channels and their values sampled at one time (in a mask).
 pub(crate) type Sampled<'a> = (&'a BoneChannels, &'a Samples);
@@ -143,8 +143,71 @@ fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, po
 /// with the same mask. All of the old animation's values go in before the new one's: a
 /// value may be keyed whole in one and as a part in the other.
 pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, pose: &mut [Transform]) {
-    each_field!(from.0.has_parts(), crossfade_from(from, current, m, pose));
-    each_field!(current.0.has_parts(), crossfade_into(current, m, pose));
+    if from.0.has_parts() || current.0.has_parts() {
+        each_field!(from.0.has_parts(), crossfade_from(from, current, m, pose));
+        each_field!(current.0.has_parts(), crossfade_into(current, m, pose));
+    } else {
+        each_field!(false, crossfade_merged(from, current, m, pose));
+    }
+}
+
+/// The crossfade of one property keyed whole in both animations, in one pass over their
+/// channels merged by bone: each keyed value mixes from the old animation's value (or the
+/// pose below) to the new one's (or the pose below). The same numbers as the two passes,
+/// which remain for masked layers (sampled channels in a selection).
+fn crossfade_merged<const N: usize, F: Field<N>>(
+    from: Sampled<'_>,
+    current: Sampled<'_>,
+    m: f32,
+    pose: &mut [Transform],
+) {
+    let (from_group, current_group) = (from.1.group(from.0, F::PROPERTY), current.1.group(current.0, F::PROPERTY));
+    let (Group::All { channels: a, values: a_values }, Group::All { channels: b, values: b_values }) =
+        (from_group, current_group)
+    else {
+        crossfade_from::<N, F>(from, current, m, pose);
+        crossfade_into::<N, F>(current, m, pose);
+        return;
+    };
+    let mix = |t: &mut Transform, a: Option<[f32; 2]>, b: Option<[f32; 2]>| {
+        let below = F::get(t);
+        let (a, b): ([f32; N], [f32; N]) = (a.map_or(below, first), b.map_or(below, first));
+        F::set(t, std::array::from_fn(|k| F::mix(a[k], b[k], m)));
+    };
+    let (a, b) = (&a[..a.len().min(a_values.len())], &b[..b.len().min(b_values.len())]);
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        let (a_bone, b_bone) = (a[i].bone, b[j].bone);
+        let bone = a_bone.min(b_bone);
+        let (in_a, in_b) = (a_bone == bone, b_bone == bone);
+        let (a_value, b_value) = (a_values[i], b_values[j]);
+        i += usize::from(in_a);
+        j += usize::from(in_b);
+        if let Some(t) = pose.get_mut(bone) {
+            // Selects, not jumps: which bones both animations key follows no pattern.
+            let below = F::get(t);
+            let (a_value, b_value): ([f32; N], [f32; N]) = (first(a_value), first(b_value));
+            F::set(
+                t,
+                std::array::from_fn(|k| {
+                    let from = if in_a { a_value[k] } else { below[k] };
+                    let to = if in_b { b_value[k] } else { below[k] };
+                    F::mix(from, to, m)
+                }),
+            );
+        }
+    }
+    // What is left is keyed by one animation only.
+    for (c, &v) in a[i..].iter().zip(&a_values[i..]) {
+        if let Some(t) = pose.get_mut(c.bone) {
+            mix(t, Some(v), None);
+        }
+    }
+    for (c, &v) in b[j..].iter().zip(&b_values[j..]) {
+        if let Some(t) = pose.get_mut(c.bone) {
+            mix(t, None, Some(v));
+        }
+    }
 }
 
 /// The old animation's values; where the new one does not key a value, the mix towards

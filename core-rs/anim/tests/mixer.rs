@@ -3,9 +3,9 @@
 //! weigh correctly.
 
 use gelenk_anim::blend::blend_weights;
-use gelenk_anim::{bone_mask, LocalPose, Mixer, MixerEvent, PlayOptions, Source};
+use gelenk_anim::{apply_animation, bone_mask, LocalPose, Mask, Mixer, MixerEvent, PlayOptions, Source};
 use gelenk_model::file::FileDocument;
-use gelenk_model::{Document, Transform};
+use gelenk_model::{Document, Samples, Transform};
 use proptest::prelude::*;
 
 const DOC: &str = r#"{
@@ -89,6 +89,30 @@ proptest! {
         for bone in [0, 1, 2, 4] {
             prop_assert_eq!(layered.bones[bone], below.bones[bone], "bone {} changed", bone);
         }
+    }
+
+    #[test]
+    fn a_crossfade_of_bones_gives_what_posing_both_and_mixing_gives(t in 0.0f32..1.0, e in 0.0f32..0.5, masked: bool) {
+        // Swing and raise key different bones and properties: some both, some one of them.
+        let doc = doc();
+        let looping = PlayOptions { looping: true, ..PlayOptions::default() };
+        let mask = masked.then(|| bone_mask(&doc, &[2], true));
+        let mut mixer = playing(&doc, SWING, true);
+        mixer.set(&doc, 1, SWING, looping);
+        mixer.seek(1, t);
+        mixer.set_mask(1, mask.clone());
+        mixer.set(&doc, 1, RAISE, PlayOptions { mix: 0.5, ..looping });
+        mixer.advance(&doc, e);
+        let got = pose(&doc, &mut mixer);
+
+        let mut samples = Samples::default();
+        let mut below = LocalPose::setup(&doc);
+        apply_animation(&doc, &doc.animations[0], e, &mut below, Mask(None), &mut samples);
+        let (mut old, mut new) = (below.clone(), below);
+        apply_animation(&doc, &doc.animations[0], (t + e).rem_euclid(1.0), &mut old, Mask(mask.as_deref()), &mut samples);
+        apply_animation(&doc, &doc.animations[1], e, &mut new, Mask(mask.as_deref()), &mut samples);
+        old.mix_towards(&new, e / 0.5, Mask(mask.as_deref()), false, &doc);
+        prop_assert!(max_difference(&got, &old) < 1e-5, "{:?} vs {:?}", got.bones, old.bones);
     }
 
     #[test]

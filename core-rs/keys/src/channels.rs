@@ -517,31 +517,54 @@ impl Samples {
         }
     }
 
-    /// Hands each channel of `property` that was sampled last (from `channels`, which
-    /// must be what was sampled) to `f`: its bone and its value.
+    /// The channels of `property` that were sampled last (from `channels`, which must be
+    /// what was sampled), in bone order.
     #[inline(always)]
-    pub fn each(&self, channels: &BoneChannels, property: Property, mut f: impl FnMut(usize, [f32; 2])) {
+    pub fn group<'a>(&'a self, channels: &'a BoneChannels, property: Property) -> Group<'a> {
         let range = channels.group(property);
         match self.count {
-            None => {
-                let values = self.values.get(range.clone()).unwrap_or(&[]);
-                for (c, v) in channels.channels[range].iter().zip(values) {
-                    f(c.bone, *v);
-                }
-            }
+            None => Group::All {
+                channels: channels.channels.get(range.clone()).unwrap_or(&[]),
+                values: self.values.get(range).unwrap_or(&[]),
+            },
             Some(count) => {
                 // The selection ascends: the property's channels are one run of it.
                 let selected = &self.selected[..count];
                 let lo = selected.partition_point(|&i| (i as usize) < range.start);
                 let hi = selected.partition_point(|&i| (i as usize) < range.end);
-                for &i in &selected[lo..hi] {
-                    if let (Some(c), Some(v)) = (channels.channels.get(i as usize), self.values.get(i as usize)) {
+                Group::Selected { selected: &selected[lo..hi], channels: &channels.channels, values: &self.values }
+            }
+        }
+    }
+
+    /// Hands each channel of `property` that was sampled last (see [`Samples::group`]) to
+    /// `f`: its bone and its value.
+    #[inline(always)]
+    pub fn each(&self, channels: &BoneChannels, property: Property, mut f: impl FnMut(usize, [f32; 2])) {
+        match self.group(channels, property) {
+            Group::All { channels, values } => {
+                for (c, v) in channels.iter().zip(values) {
+                    f(c.bone, *v);
+                }
+            }
+            Group::Selected { selected, channels, values } => {
+                for &i in selected {
+                    if let (Some(c), Some(v)) = (channels.get(i as usize), values.get(i as usize)) {
                         f(c.bone, *v);
                     }
                 }
             }
         }
     }
+}
+
+/// One property's sampled channels, in bone order ([`Samples::group`]).
+#[derive(Debug, Clone, Copy)]
+pub enum Group<'a> {
+    /// Every channel of the property: channel `n` has value `n`.
+    All { channels: &'a [Channel], values: &'a [[f32; 2]] },
+    /// The channels at `selected`, indices into all of the animation's channels and values.
+    Selected { selected: &'a [u32], channels: &'a [Channel], values: &'a [[f32; 2]] },
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ mod channels;
 mod curve;
 mod pieces;
 
-pub use channels::{round, wrap_degrees, BoneChannels, Channel, Property, Samples};
+pub use channels::{round, wrap_degrees, BoneChannels, Channel, Group, Property, Samples};
 pub use curve::{Bezier, Curve, Shape};
 
 /// A key: a value at a time, and the curve towards the next key.

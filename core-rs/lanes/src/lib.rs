@@ -1,10 +1,9 @@
 //! Four `f32` lanes in one SIMD register: SSE2 on x86-64 (always present there), `simd128`
 //! in wasm when the build enables it, plain arrays elsewhere. Only what its users need:
-//! sampling Bézier keys (`gelenk-keys`), the local matrices of forward kinematics
-//! (`gelenk-pose`) and the cloth's link solver (`gelenk-cloth`). Every lane computes exactly
-//! what the scalar code computes (IEEE add, sub, mul, div and sqrt are correctly rounded,
-//! the conversions truncate, selects stand in for comparisons), so results do not depend on
-//! the backend.
+//! the local matrices of forward kinematics (`gelenk-pose`) and the cloth's link solver
+//! (`gelenk-cloth`). Every lane computes exactly what the scalar code computes (IEEE add,
+//! sub, mul, div and sqrt are correctly rounded, the conversions truncate, selects stand
+//! in for comparisons), so results do not depend on the backend.
 
 // Named methods rather than operator traits, so that a chain reads in evaluation order
 // (`x.mul(y).add(z)`), which is the order the scalar code it must match rounds in.

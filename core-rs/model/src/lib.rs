@@ -13,7 +13,9 @@ mod image_asset;
 mod validate;
 
 pub use gelenk_format::{file, json};
-pub use gelenk_keys::{round, wrap_degrees, Bezier, BoneChannels, Channel, Curve, Key, Property, Samples, Shape};
+pub use gelenk_keys::{
+    round, wrap_degrees, Bezier, BoneChannels, Channel, Curve, Group, Key, Property, Samples, Shape,
+};
 
 pub use constraints::{IkConstraint, Step, TransformConstraint, TransformValues};
 pub use container::{pack, unpack, Chunk, CONTAINER_VERSION, MAGIC};
