@@ -106,7 +106,8 @@ struct Scratch {
     point: LocalPose,
     base: LocalPose,
     weights: Vec<f32>,
-    /// The setup pose, copied at the start of every frame.
+    /// The setup pose, for what a frame resets besides the bones (those it copies from
+    /// the document's, which all instances share) and the base of additive layers.
     setup: LocalPose,
     /// Per animation: whether it keys slots, deforms, draw order or IK (if not, mixing
     /// skips them).
@@ -384,7 +385,7 @@ impl Mixer {
             layer.current.as_ref().is_some_and(touches_slots) || from.is_some_and(touches_slots)
         };
         let rest_changes = self.layers.iter().any(|l| l.weight > 0.0 && layer_slots(l));
-        pose.bones.clone_from(&s.setup.bones);
+        pose.bones.clone_from(&doc.setup);
         if self.rest_changed || rest_changes {
             pose.copy_rest_from(&s.setup);
         }

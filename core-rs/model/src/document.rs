@@ -258,6 +258,9 @@ pub struct BlendSpace {
 pub struct Document {
     pub name: String,
     pub bones: Vec<Bone>,
+    /// The bones' setup transforms side by side, by bone index: what every instance's
+    /// pose starts each frame from, shared so that many instances read one copy.
+    pub setup: Vec<Transform>,
     /// Bone indices, each parent before its children.
     pub update_order: Vec<usize>,
     /// Inverse kinematics constraints.

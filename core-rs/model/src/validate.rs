@@ -160,6 +160,7 @@ impl<'a> Validator<'a> {
             .map_err(|e| LoadError::Invalid(vec![e]))?;
         Ok(Document {
             name: file.name.clone(),
+            setup: bones.iter().map(|b| b.setup).collect(),
             bones,
             update_order,
             ik,
