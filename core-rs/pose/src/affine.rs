@@ -13,12 +13,17 @@ pub struct Affine {
     pub y: f32,
 }
 
+/// Quarter turns per degree: multiplied rather than divided by 90, which takes several
+/// times as long. Only the choice of quarter turn near odd multiples of 45° can change,
+/// and either choice reduces the angle to where the polynomials hold.
+pub(crate) const QUARTERS_PER_DEGREE: f32 = 1.0 / 90.0;
+
 /// Sine and cosine of an angle in degrees: reduced to within 45° of a multiple of 90°,
 /// then short polynomials (error below 1e-7). Exact at multiples of 90° (so upright bones
 /// get clean matrices), cheaper than the library call, and the same on every platform, so
 /// native and wasm poses agree.
 pub fn sin_cos_degrees(degrees: f32) -> (f32, f32) {
-    let t = degrees / 90.0;
+    let t = degrees * QUARTERS_PER_DEGREE;
     let quarters = gelenk_model::round(t);
     let x = (degrees - 90.0 * quarters).to_radians();
     let x2 = x * x;

@@ -12,7 +12,7 @@ pub(crate) type Matrix = [f32; 4];
 
 /// [`crate::sin_cos_degrees`] of four angles.
 pub(crate) fn sin_cos_degrees4(degrees: F4) -> (F4, F4) {
-    let t = degrees.div(F4::splat(90.0));
+    let t = degrees.mul(F4::splat(crate::affine::QUARTERS_PER_DEGREE));
     // `gelenk_model::round`: halves away from zero by truncation; from 1e9 up (and for
     // NaN) the quotient is whole already and its quarter turn 0 mod 4.
     let small = t.abs_lt(F4::splat(1e9));
