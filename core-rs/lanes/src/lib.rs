@@ -44,6 +44,26 @@ mod backend {
             unsafe { _mm_storeu_ps(out.as_mut_ptr(), self.0) };
             out
         }
+        /// Into memory, in one store.
+        #[inline(always)]
+        pub fn store(self, out: &mut [f32; 4]) {
+            // SAFETY (beyond the module's): `out` is 16 writable bytes; no alignment needed.
+            unsafe { _mm_storeu_ps(out.as_mut_ptr(), self.0) };
+        }
+        /// Rows to columns: lane `l` of column `c` is lane `c` of row `l`.
+        #[inline(always)]
+        pub fn transpose([r0, r1, r2, r3]: [Self; 4]) -> [Self; 4] {
+            unsafe {
+                let (low01, low23) = (_mm_unpacklo_ps(r0.0, r1.0), _mm_unpacklo_ps(r2.0, r3.0));
+                let (high01, high23) = (_mm_unpackhi_ps(r0.0, r1.0), _mm_unpackhi_ps(r2.0, r3.0));
+                [
+                    Self(_mm_movelh_ps(low01, low23)),
+                    Self(_mm_movehl_ps(low23, low01)),
+                    Self(_mm_movelh_ps(high01, high23)),
+                    Self(_mm_movehl_ps(high23, high01)),
+                ]
+            }
+        }
         #[inline(always)]
         pub fn add(self, o: Self) -> Self {
             Self(unsafe { _mm_add_ps(self.0, o.0) })
@@ -157,6 +177,24 @@ mod backend {
                 f32x4_extract_lane::<3>(self.0),
             ]
         }
+        /// Into memory, in one store.
+        #[inline(always)]
+        pub fn store(self, out: &mut [f32; 4]) {
+            // SAFETY: `out` is 16 writable bytes; the store needs no alignment.
+            unsafe { v128_store(out.as_mut_ptr().cast(), self.0) };
+        }
+        /// Rows to columns: lane `l` of column `c` is lane `c` of row `l`.
+        #[inline(always)]
+        pub fn transpose([r0, r1, r2, r3]: [Self; 4]) -> [Self; 4] {
+            let (low01, low23) = (i32x4_shuffle::<0, 4, 1, 5>(r0.0, r1.0), i32x4_shuffle::<0, 4, 1, 5>(r2.0, r3.0));
+            let (high01, high23) = (i32x4_shuffle::<2, 6, 3, 7>(r0.0, r1.0), i32x4_shuffle::<2, 6, 3, 7>(r2.0, r3.0));
+            [
+                Self(i64x2_shuffle::<0, 2>(low01, low23)),
+                Self(i64x2_shuffle::<1, 3>(low01, low23)),
+                Self(i64x2_shuffle::<0, 2>(high01, high23)),
+                Self(i64x2_shuffle::<1, 3>(high01, high23)),
+            ]
+        }
         #[inline(always)]
         pub fn add(self, o: Self) -> Self {
             Self(f32x4_add(self.0, o.0))
@@ -250,6 +288,14 @@ mod backend {
         #[inline(always)]
         pub fn to_array(self) -> [f32; 4] {
             self.0
+        }
+        #[inline(always)]
+        pub fn store(self, out: &mut [f32; 4]) {
+            *out = self.0;
+        }
+        #[inline(always)]
+        pub fn transpose(rows: [Self; 4]) -> [Self; 4] {
+            std::array::from_fn(|c| Self(std::array::from_fn(|l| rows[l].0[c])))
         }
         #[inline(always)]
         fn zip(self, o: Self, f: impl Fn(f32, f32) -> f32) -> Self {

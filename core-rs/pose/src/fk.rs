@@ -39,21 +39,25 @@ pub(crate) fn local_matrices(locals: &[Transform], out: &mut [Matrix]) {
     let mut from = locals.chunks_exact(4);
     let mut to = out.chunks_exact_mut(4);
     for (t, m) in (&mut from).zip(&mut to) {
-        m.copy_from_slice(&four([&t[0], &t[1], &t[2], &t[3]]));
+        // Stored whole: built lane by lane, a wasm engine would write them to memory
+        // first and read them back in pieces, which stalls.
+        for (m, row) in m.iter_mut().zip(four([&t[0], &t[1], &t[2], &t[3]])) {
+            row.store(m);
+        }
     }
     let (rest, out) = (from.remainder(), to.into_remainder());
     if !rest.is_empty() {
         let padding = Transform::default();
         let four = four(std::array::from_fn(|l| rest.get(l).unwrap_or(&padding)));
-        for (m, f) in out.iter_mut().zip(four) {
-            *m = f;
+        for (m, row) in out.iter_mut().zip(four) {
+            *m = row.to_array();
         }
     }
 }
 
-/// [`Affine::from_local`] of four transforms.
+/// [`Affine::from_local`] of four transforms: one matrix per lane of `F4`.
 #[inline(always)]
-fn four(t: [&Transform; 4]) -> [Matrix; 4] {
+fn four(t: [&Transform; 4]) -> [F4; 4] {
     let lanes = |f: fn(&Transform) -> f32| F4::new(t.map(f));
     let (rotation, scale_x, scale_y) = (lanes(|t| t.rotation), lanes(|t| t.scale_x), lanes(|t| t.scale_y));
     let (sin_x, cos_x) = sin_cos_degrees4(rotation.add(lanes(|t| t.shear_x)));
@@ -63,11 +67,7 @@ fn four(t: [&Transform; 4]) -> [Matrix; 4] {
     } else {
         sin_cos_degrees4(rotation.add(lanes(|t| t.shear_y)))
     };
-    let a = cos_x.mul(scale_x).to_array();
-    let b = sin_y.neg().mul(scale_y).to_array();
-    let c = sin_x.mul(scale_x).to_array();
-    let d = cos_y.mul(scale_y).to_array();
-    std::array::from_fn(|l| [a[l], b[l], c[l], d[l]])
+    F4::transpose([cos_x.mul(scale_x), sin_y.neg().mul(scale_y), sin_x.mul(scale_x), cos_y.mul(scale_y)])
 }
 
 /// The matrix of one local transform (after IK turned it), as [`local_matrices`] gives.
