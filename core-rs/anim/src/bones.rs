@@ -154,7 +154,9 @@ pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, pose: &
 /// The crossfade of one property keyed whole in both animations, in one pass over their
 /// channels merged by bone: each keyed value mixes from the old animation's value (or the
 /// pose below) to the new one's (or the pose below). The same numbers as the two passes,
-/// which remain for masked layers (sampled channels in a selection).
+/// which remain for masked layers (sampled channels in a selection). Out of line: inlined
+/// into the mixer's frame, a wasm engine keeps the loop's numbers in memory, not registers.
+#[inline(never)]
 fn crossfade_merged<const N: usize, F: Field<N>>(
     from: Sampled<'_>,
     current: Sampled<'_>,
