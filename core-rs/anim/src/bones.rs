@@ -155,7 +155,7 @@ pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, pose: &
 /// channels merged by bone: each keyed value mixes from the old animation's value (or the
 /// pose below) to the new one's (or the pose below). The same numbers as the two passes,
 /// which remain for masked layers (sampled channels in a selection). Out of line: inlined
-/// into the mixer's frame, a wasm engine keeps the loop's numbers in memory, not registers.
+/// by LLVM into the mixer's frame, the loop ran slower in V8 (2–3 % of the frame).
 #[inline(never)]
 fn crossfade_merged<const N: usize, F: Field<N>>(
     from: Sampled<'_>,
