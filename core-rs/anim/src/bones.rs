@@ -143,72 +143,95 @@ fn apply_field<const N: usize, F: Field<N>>((channels, samples): Sampled<'_>, po
 /// with the same mask. All of the old animation's values go in before the new one's: a
 /// value may be keyed whole in one and as a part in the other.
 pub(crate) fn crossfade(from: Sampled<'_>, current: Sampled<'_>, m: f32, pose: &mut [Transform]) {
-    if from.0.has_parts() || current.0.has_parts() {
+    if !crossfade_merged([from, current], [0.0, m], pose) {
         each_field!(from.0.has_parts(), crossfade_from(from, current, m, pose));
         each_field!(current.0.has_parts(), crossfade_into(current, m, pose));
-    } else {
-        each_field!(false, crossfade_merged(from, current, m, pose));
     }
 }
 
-/// The crossfade of one property keyed whole in both animations, in one pass over their
-/// channels merged by bone: each keyed value mixes from the old animation's value (or the
-/// pose below) to the new one's (or the pose below). The same numbers as the two passes,
-/// which remain for masked layers (sampled channels in a selection). Out of line: inlined
-/// by LLVM into the mixer's frame, the loop ran slower in V8 (2–3 % of the frame).
+/// Crossfades the sampled bones through `chain`, oldest first: each animation after the
+/// first mixes in by its `m` (0: what those before it give, 1: itself), each over the pose
+/// below (what `pose` holds): what posing each and mixing every bone in turn gives, in
+/// one pass over their channels merged by bone. Only where every animation keys its
+/// vector properties whole and was sampled unmasked; else returns false, `pose`
+/// untouched.
+pub(crate) fn crossfade_merged<const K: usize>(chain: [Sampled<'_>; K], m: [f32; K], pose: &mut [Transform]) -> bool {
+    if chain.iter().any(|(channels, samples)| channels.has_parts() || !samples.took_all()) {
+        return false;
+    }
+    merged_field::<K, 1, Rotate>(chain, m, pose);
+    merged_field::<K, 2, Translate>(chain, m, pose);
+    merged_field::<K, 2, Scale>(chain, m, pose);
+    merged_field::<K, 2, Shear>(chain, m, pose);
+    true
+}
+
+/// [`crossfade_merged`] of one property. Out of line: inlined by LLVM into the mixer's
+/// frame, the loop ran slower in V8 (2–3 % of the frame).
 #[inline(never)]
-fn crossfade_merged<const N: usize, F: Field<N>>(
-    from: Sampled<'_>,
-    current: Sampled<'_>,
-    m: f32,
+fn merged_field<const K: usize, const N: usize, F: Field<N>>(
+    chain: [Sampled<'_>; K],
+    m: [f32; K],
     pose: &mut [Transform],
 ) {
-    let (from_group, current_group) = (from.1.group(from.0, F::PROPERTY), current.1.group(current.0, F::PROPERTY));
-    let (Group::All { channels: a, values: a_values }, Group::All { channels: b, values: b_values }) =
-        (from_group, current_group)
-    else {
-        crossfade_from::<N, F>(from, current, m, pose);
-        crossfade_into::<N, F>(current, m, pose);
-        return;
-    };
-    let mix = |t: &mut Transform, a: Option<[f32; 2]>, b: Option<[f32; 2]>| {
+    let lists = chain.map(|(channels, samples)| match samples.group(channels, F::PROPERTY) {
+        Group::All { channels, values } => {
+            let n = channels.len().min(values.len());
+            (&channels[..n], &values[..n])
+        }
+        Group::Selected { .. } => (&[][..], &[][..]),
+    });
+    let mut at = [0; K];
+    // While every list has channels left, then the rest.
+    while (0..K).all(|k| at[k] < lists[k].0.len()) {
+        let bones: [usize; K] = std::array::from_fn(|k| lists[k].0[at[k]].bone);
+        let bone = bones.into_iter().fold(usize::MAX, usize::min);
+        let keyed = bones.map(|b| b == bone);
+        let values = std::array::from_fn(|k| lists[k].1[at[k]]);
+        for (at, keyed) in at.iter_mut().zip(keyed) {
+            *at += usize::from(keyed);
+        }
+        mix_bone::<K, N, F>(pose.get_mut(bone), keyed, values, m);
+    }
+    // Then while two or more have, then the last one alone.
+    let left = |at: &[usize; K]| (0..K).filter(|&k| at[k] < lists[k].0.len()).count();
+    while left(&at) > 1 {
+        let next = |k: usize| lists[k].0.get(at[k]).map_or(usize::MAX, |c| c.bone);
+        let bone = (0..K).map(next).fold(usize::MAX, usize::min);
+        let keyed: [bool; K] = std::array::from_fn(|k| next(k) == bone);
+        let values = std::array::from_fn(|k| lists[k].1.get(at[k]).copied().unwrap_or_default());
+        for (at, keyed) in at.iter_mut().zip(keyed) {
+            *at += usize::from(keyed);
+        }
+        mix_bone::<K, N, F>(pose.get_mut(bone), keyed, values, m);
+    }
+    for (k, ((channels, values), &at)) in lists.iter().zip(&at).enumerate() {
+        let keyed = std::array::from_fn(|j| j == k);
+        for (c, &v) in channels.iter().zip(values.iter()).skip(at) {
+            mix_bone::<K, N, F>(pose.get_mut(c.bone), keyed, [v; K], m);
+        }
+    }
+}
+
+/// One bone of [`merged_field`]: its field mixed through the values of the animations
+/// that key it, the pose below for those that do not.
+#[inline(always)]
+fn mix_bone<const K: usize, const N: usize, F: Field<N>>(
+    t: Option<&mut Transform>,
+    keyed: [bool; K],
+    values: [[f32; 2]; K],
+    m: [f32; K],
+) {
+    if let Some(t) = t {
+        // Selects, not jumps: which bones the animations key follows no pattern.
         let below = F::get(t);
-        let (a, b): ([f32; N], [f32; N]) = (a.map_or(below, first), b.map_or(below, first));
-        F::set(t, std::array::from_fn(|k| F::mix(a[k], b[k], m)));
-    };
-    let (a, b) = (&a[..a.len().min(a_values.len())], &b[..b.len().min(b_values.len())]);
-    let (mut i, mut j) = (0, 0);
-    while i < a.len() && j < b.len() {
-        let (a_bone, b_bone) = (a[i].bone, b[j].bone);
-        let bone = a_bone.min(b_bone);
-        let (in_a, in_b) = (a_bone == bone, b_bone == bone);
-        let (a_value, b_value) = (a_values[i], b_values[j]);
-        i += usize::from(in_a);
-        j += usize::from(in_b);
-        if let Some(t) = pose.get_mut(bone) {
-            // Selects, not jumps: which bones both animations key follows no pattern.
-            let below = F::get(t);
-            let (a_value, b_value): ([f32; N], [f32; N]) = (first(a_value), first(b_value));
-            F::set(
-                t,
-                std::array::from_fn(|k| {
-                    let from = if in_a { a_value[k] } else { below[k] };
-                    let to = if in_b { b_value[k] } else { below[k] };
-                    F::mix(from, to, m)
-                }),
-            );
-        }
-    }
-    // What is left is keyed by one animation only.
-    for (c, &v) in a[i..].iter().zip(&a_values[i..]) {
-        if let Some(t) = pose.get_mut(c.bone) {
-            mix(t, Some(v), None);
-        }
-    }
-    for (c, &v) in b[j..].iter().zip(&b_values[j..]) {
-        if let Some(t) = pose.get_mut(c.bone) {
-            mix(t, None, Some(v));
-        }
+        F::set(
+            t,
+            std::array::from_fn(|c| {
+                let value = |k: usize| if keyed[k] { values[k][c] } else { below[c] };
+                (1..K).fold(value(0), |mixed, k| F::mix(mixed, value(k), m[k]))
+            }),
+        );
     }
 }
 

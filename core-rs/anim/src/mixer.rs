@@ -65,17 +65,28 @@ struct Entry {
     options: PlayOptions,
     /// Seconds played (animation), or cycles played (blend space: normalised time).
     time: f32,
+    /// Seconds of its crossfade from the entry before it (over `options.mix`).
+    faded: f32,
 }
 
 impl Entry {
     /// A new entry at the start of its play-through: time 0, or its end when it plays
     /// backwards.
     fn new(doc: &Document, source: Source, options: PlayOptions) -> Self {
-        let mut entry = Entry { source, options, time: 0.0 };
+        let mut entry = Entry { source, options, time: 0.0, faded: 0.0 };
         if options.speed < 0.0 {
             entry.time = play_length(doc, &entry);
         }
         entry
+    }
+
+    /// How far its crossfade has come: 0 shows the entry before it, 1 this one.
+    fn mixed_in(&self) -> f32 {
+        (self.faded / self.options.mix.max(f32::MIN_POSITIVE)).clamp(0.0, 1.0)
+    }
+
+    fn fading_in(&self) -> bool {
+        self.faded < self.options.mix
     }
 }
 
@@ -92,10 +103,34 @@ struct Layer {
     additive: bool,
     mask: Option<Vec<bool>>,
     current: Option<Entry>,
-    from: Option<Entry>,
-    mix_elapsed: f32,
-    mix_duration: f32,
+    /// What the current entry crossfades from, oldest first: each entry fades in from the
+    /// one before it. A switch during a crossfade adds to the list instead of dropping the
+    /// pose on screen (as Spine's runtimes chain "mixing from" entries); entries older than
+    /// one that has fully faded in are dropped.
+    from: Vec<Entry>,
     queue: VecDeque<Queued>,
+}
+
+/// Entries a layer crossfades from at most; starting one more drops the oldest. Reached
+/// only by switching faster than the mix durations, where the oldest entry's share of the
+/// pose is small.
+const MAX_FADING: usize = 4;
+
+impl Layer {
+    /// Makes `next` the current entry; it crossfades from the previous one (and what that
+    /// still crossfades from) over its mix duration, or replaces them all at once.
+    fn start(&mut self, next: Entry) {
+        let previous = self.current.replace(next);
+        match previous.filter(|_| self.current.as_ref().is_some_and(|c| c.options.mix > 0.0)) {
+            Some(previous) => {
+                if self.from.len() >= MAX_FADING {
+                    self.from.remove(0);
+                }
+                self.from.push(previous);
+            }
+            None => self.from.clear(),
+        }
+    }
 }
 
 /// Buffers reused every frame so that evaluation never allocates.
@@ -103,6 +138,8 @@ struct Layer {
 struct Scratch {
     result: LocalPose,
     from: LocalPose,
+    /// One entry of a crossfade that started during another.
+    link: LocalPose,
     point: LocalPose,
     base: LocalPose,
     weights: Vec<f32>,
@@ -112,8 +149,9 @@ struct Scratch {
     /// Per animation: whether it keys slots, deforms, draw order or IK (if not, mixing
     /// skips them).
     keys_slots: Vec<bool>,
-    /// Bone channel values of the two animations of a crossfade.
-    samples: [Samples; 2],
+    /// Bone channel values of the animations of a crossfade (two, or three where one
+    /// started during another).
+    samples: [Samples; 3],
 }
 
 /// Layers an instance may have; calls naming a higher layer are ignored.
@@ -145,6 +183,7 @@ impl Mixer {
             scratch: Scratch {
                 result: pose.clone(),
                 from: pose.clone(),
+                link: pose.clone(),
                 point: pose.clone(),
                 base: pose.clone(),
                 setup: pose,
@@ -178,7 +217,9 @@ impl Mixer {
             return None;
         }
         if self.layers.len() <= layer {
-            self.layers.resize_with(layer + 1, || Layer { weight: 1.0, ..Layer::default() });
+            // Room for every entry a crossfade may chain, so switching never allocates.
+            let new = || Layer { weight: 1.0, from: Vec::with_capacity(MAX_FADING), ..Layer::default() };
+            self.layers.resize_with(layer + 1, new);
         }
         self.layers.get_mut(layer)
     }
@@ -195,11 +236,7 @@ impl Mixer {
             return;
         };
         l.queue.clear();
-        let previous = l.current.take();
-        l.from = previous.filter(|_| options.mix > 0.0);
-        l.mix_elapsed = 0.0;
-        l.mix_duration = options.mix.max(0.0);
-        l.current = Some(Entry::new(doc, source, options));
+        l.start(Entry::new(doc, source, options));
     }
 
     /// Queues `source` after what the layer plays: after `delay` seconds of the current
@@ -246,7 +283,7 @@ impl Mixer {
     pub fn clear(&mut self, layer: usize) {
         if let Some(l) = self.layers.get_mut(layer) {
             l.current = None;
-            l.from = None;
+            l.from.clear();
             l.queue.clear();
         }
     }
@@ -312,13 +349,18 @@ impl Mixer {
         self.events.clear();
         let dt = if dt.is_finite() { dt } else { 0.0 };
         for (index, layer) in self.layers.iter_mut().enumerate() {
-            if layer.from.is_some() {
-                layer.mix_elapsed += dt.abs();
-                if layer.mix_elapsed >= layer.mix_duration {
-                    layer.from = None;
+            if let Some(current) = layer.current.as_mut().filter(|_| !layer.from.is_empty()) {
+                current.faded += dt.abs();
+                for from in &mut layer.from {
+                    from.faded += dt.abs();
+                }
+                // What an entry that has fully faded in crossfades from is no longer seen.
+                let seen = std::iter::once(&*current).chain(layer.from.iter().rev()).position(|e| !e.fading_in());
+                if let Some(newer) = seen {
+                    layer.from.drain(..layer.from.len() - newer);
                 }
             }
-            if let Some(from) = layer.from.as_mut() {
+            for from in &mut layer.from {
                 step(doc, from, dt, &self.parameters, &mut self.scratch.weights);
             }
             let Some(current) = layer.current.as_mut() else {
@@ -356,11 +398,7 @@ impl Mixer {
                 if new_unit > 0.0 {
                     started.time += real * started.options.speed / new_unit;
                 }
-                let previous = layer.current.replace(started);
-                let mix = layer.current.as_ref().map_or(0.0, |e| e.options.mix);
-                layer.mix_elapsed = 0.0;
-                layer.mix_duration = mix.max(0.0);
-                layer.from = previous.filter(|_| mix > 0.0);
+                layer.start(started);
                 if let Some(started) = &layer.current {
                     report_crossings(doc, index, started, before_start, &mut self.events);
                 }
@@ -380,10 +418,8 @@ impl Mixer {
                 space.points.iter().any(|p| s.keys_slots.get(p.animation).copied().unwrap_or(false))
             }),
         };
-        let layer_slots = |layer: &Layer| {
-            let from = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0);
-            layer.current.as_ref().is_some_and(touches_slots) || from.is_some_and(touches_slots)
-        };
+        let layer_slots =
+            |layer: &Layer| layer.current.as_ref().is_some_and(touches_slots) || layer.from.iter().any(touches_slots);
         let rest_changes = self.layers.iter().any(|l| l.weight > 0.0 && layer_slots(l));
         pose.bones.clone_from(&doc.setup);
         if self.rest_changed || rest_changes {
@@ -398,31 +434,33 @@ impl Mixer {
                 continue;
             }
             let mask = Mask(layer.mask.as_deref());
-            let from = layer.from.as_ref().filter(|_| layer.mix_duration > 0.0);
             let slots = layer_slots(layer);
-            // At m = 0 the layer shows the old animation, at m = 1 the new one.
-            let m = (layer.mix_elapsed / layer.mix_duration.max(f32::MIN_POSITIVE)).clamp(0.0, 1.0);
             let plain = |e: &Entry| matches!(e.source, Source::Animation(_));
-            if !layer.additive && layer.weight >= 1.0 && plain(current) && from.is_none_or(plain) {
+            if !layer.additive && layer.weight >= 1.0 && plain(current) && layer.from.iter().all(plain) {
                 // A full-weight layer of plain animations replaces keyed values (in its
                 // mask) outright: write straight into the pose, no copies.
-                match from {
-                    None => apply_entry(doc, current, pose, mask, &mut s.samples[0]),
-                    Some(from) => match (slots, entry_animation(doc, from), entry_animation(doc, current)) {
-                        // Bones only: both animations in one pass, no second pose.
-                        (false, Some((fa, ft)), Some((ca, ct))) => {
-                            let [fs, cs] = &mut s.samples;
-                            fa.bones.sample_into(ft, mask.0, fs);
-                            ca.bones.sample_into(ct, mask.0, cs);
-                            bones::crossfade((&fa.bones, fs), (&ca.bones, cs), m, &mut pose.bones);
-                        }
-                        _ => {
-                            s.result.copy_from(pose);
-                            apply_entry(doc, current, &mut s.result, mask, &mut s.samples[0]);
-                            apply_entry(doc, from, pose, mask, &mut s.samples[0]);
-                            pose.mix_towards(&s.result, m, mask, slots, doc);
-                        }
-                    },
+                let Some((oldest, newer)) = layer.from.split_first() else {
+                    apply_entry(doc, current, pose, mask, &mut s.samples[0]);
+                    continue;
+                };
+                let fade = Fade { doc, mask, slots };
+                if let ([next], false) = (newer, slots) {
+                    if fade.three(oldest, next, current, pose, &mut s.samples) {
+                        continue;
+                    }
+                }
+                if !newer.is_empty() {
+                    s.base.copy_from(pose);
+                }
+                let mut entries = newer.iter().chain([current]);
+                if let Some(next) = entries.next() {
+                    fade.pair(oldest, next, pose, &mut s.result, &mut s.samples);
+                }
+                // Each later entry fades in over what the ones before it show.
+                for entry in entries {
+                    s.result.copy_from(&s.base);
+                    apply_entry(doc, entry, &mut s.result, mask, &mut s.samples[0]);
+                    pose.mix_towards(&s.result, entry.mixed_in(), mask, slots, doc);
                 }
                 continue;
             }
@@ -434,10 +472,16 @@ impl Mixer {
             s.result.copy_from(&s.base);
             let frame = Frame { doc, mask, parameters: &self.parameters, base: &s.base, slots };
             frame.evaluate(current, &mut s.result, &mut s.point, &mut s.weights, &mut s.samples[0]);
-            if let Some(from) = from {
+            if let Some((oldest, newer)) = layer.from.split_first() {
+                // What the layer crossfades from, each entry over the ones before it.
                 s.from.copy_from(&s.base);
-                frame.evaluate(from, &mut s.from, &mut s.point, &mut s.weights, &mut s.samples[0]);
-                s.result.mix_towards(&s.from, 1.0 - m, mask, slots, doc);
+                frame.evaluate(oldest, &mut s.from, &mut s.point, &mut s.weights, &mut s.samples[0]);
+                for entry in newer {
+                    s.link.copy_from(&s.base);
+                    frame.evaluate(entry, &mut s.link, &mut s.point, &mut s.weights, &mut s.samples[0]);
+                    s.from.mix_towards(&s.link, entry.mixed_in(), mask, slots, doc);
+                }
+                s.result.mix_towards(&s.from, 1.0 - current.mixed_in(), mask, slots, doc);
             }
             if layer.additive {
                 add_difference(doc, pose, &s.result, layer.weight, mask);
@@ -453,6 +497,64 @@ impl Mixer {
 fn apply_entry(doc: &Document, entry: &Entry, target: &mut LocalPose, mask: Mask<'_>, samples: &mut Samples) {
     if let Some((anim, time)) = entry_animation(doc, entry) {
         apply_animation(doc, anim, time, target, mask, samples);
+    }
+}
+
+/// A full-weight layer's crossfade of plain animations, in its mask.
+struct Fade<'a> {
+    doc: &'a Document,
+    mask: Mask<'a>,
+    slots: bool,
+}
+
+impl Fade<'_> {
+    /// Poses `pose` with `from` crossfading to `to` (as far as `to` has faded in), over
+    /// what `pose` holds; `result` and `samples` are scratch space.
+    fn pair(&self, from: &Entry, to: &Entry, pose: &mut LocalPose, result: &mut LocalPose, samples: &mut [Samples; 3]) {
+        let Fade { doc, mask, slots } = *self;
+        let m = to.mixed_in();
+        match (slots, entry_animation(doc, from), entry_animation(doc, to)) {
+            // Bones only: both animations in one pass, no second pose.
+            (false, Some((fa, ft)), Some((ta, tt))) => {
+                let [fs, ts, _] = samples;
+                fa.bones.sample_into(ft, mask.0, fs);
+                ta.bones.sample_into(tt, mask.0, ts);
+                bones::crossfade((&fa.bones, fs), (&ta.bones, ts), m, &mut pose.bones);
+            }
+            _ => {
+                result.copy_from(pose);
+                apply_entry(doc, to, result, mask, &mut samples[0]);
+                apply_entry(doc, from, pose, mask, &mut samples[0]);
+                pose.mix_towards(result, m, mask, slots, doc);
+            }
+        }
+    }
+
+    /// Poses `pose` with a crossfade that started during another, oldest first, where
+    /// the three key bones only, in one merged pass ([`bones::crossfade_merged`]); false
+    /// (`pose` untouched) where that does not apply.
+    fn three(
+        &self,
+        oldest: &Entry,
+        from: &Entry,
+        to: &Entry,
+        pose: &mut LocalPose,
+        samples: &mut [Samples; 3],
+    ) -> bool {
+        let (Some(a), Some(b), Some(c)) =
+            (entry_animation(self.doc, oldest), entry_animation(self.doc, from), entry_animation(self.doc, to))
+        else {
+            return false;
+        };
+        if !self.mask.is_all() || [a, b, c].iter().any(|(anim, _)| anim.bones.has_parts()) {
+            return false;
+        }
+        let [sa, sb, sc] = samples;
+        a.0.bones.sample_into(a.1, self.mask.0, sa);
+        b.0.bones.sample_into(b.1, self.mask.0, sb);
+        c.0.bones.sample_into(c.1, self.mask.0, sc);
+        let chain = [(&a.0.bones, &*sa), (&b.0.bones, &*sb), (&c.0.bones, &*sc)];
+        bones::crossfade_merged(chain, [0.0, from.mixed_in(), to.mixed_in()], &mut pose.bones)
     }
 }
 

@@ -116,6 +116,35 @@ proptest! {
     }
 
     #[test]
+    fn a_switch_during_a_crossfade_mixes_the_new_animation_over_the_unfinished_one(
+        t in 0.0f32..1.0, e1 in 0.0f32..0.25, e2 in 0.0f32..0.2, masked: bool,
+    ) {
+        let doc = doc();
+        let mask = masked.then(|| bone_mask(&doc, &[2], true));
+        let mut mixer = playing(&doc, SWING, true);
+        mixer.seek(0, t);
+        mixer.set_mask(0, mask.clone());
+        mixer.set(&doc, 0, RAISE, PlayOptions { mix: 0.5, ..PlayOptions::default() });
+        mixer.advance(&doc, e1);
+        mixer.set(&doc, 0, SWING, PlayOptions { mix: 0.4, ..PlayOptions::default() });
+        mixer.advance(&doc, e2);
+        let got = pose(&doc, &mut mixer);
+
+        // Swing, raise and swing again, each posed alone and mixed in turn.
+        let mut samples = Samples::default();
+        let mask = Mask(mask.as_deref());
+        let posed = |animation: usize, time: f32, samples: &mut Samples| {
+            let mut p = LocalPose::setup(&doc);
+            apply_animation(&doc, &doc.animations[animation], time, &mut p, mask, samples);
+            p
+        };
+        let mut want = posed(0, (t + e1 + e2).rem_euclid(1.0), &mut samples);
+        want.mix_towards(&posed(1, e1 + e2, &mut samples), (e1 + e2) / 0.5, mask, false, &doc);
+        want.mix_towards(&posed(0, e2, &mut samples), e2 / 0.4, mask, false, &doc);
+        prop_assert!(max_difference(&got, &want) < 1e-4, "{:?} vs {:?}", got.bones, want.bones);
+    }
+
+    #[test]
     fn an_additive_layer_with_weight_0_changes_nothing(t in 0.0f32..2.0) {
         let doc = doc();
         let mut mixer = playing(&doc, SWING, true);
@@ -196,6 +225,48 @@ fn a_crossfade_starts_at_the_old_pose_and_ends_at_the_new_one_continuously() {
     let mut new_only = playing(&doc, RAISE, true);
     new_only.seek(0, 0.5);
     assert!(max_difference(&previous, &pose(&doc, &mut new_only)) < 1e-4, "the crossfade ends at the new pose");
+}
+
+#[test]
+fn switching_during_a_crossfade_continues_from_the_pose_on_screen() {
+    let doc = doc();
+    let mix = PlayOptions { mix: 0.5, ..PlayOptions::default() };
+    // Full weight (the direct path) and part weight (mixed over the pose below).
+    for weight in [1.0, 0.7] {
+        let mut mixer = playing(&doc, SWING, true);
+        mixer.set_weight(0, weight);
+        mixer.set(&doc, 0, RAISE, mix);
+        mixer.advance(&doc, 0.25);
+        let mut previous = pose(&doc, &mut mixer);
+        // Back to swing halfway through raise's crossfade, then to raise again before
+        // swing has faded in: three and then four entries at once.
+        for source in [SWING, RAISE] {
+            mixer.set(&doc, 0, source, mix);
+            let now = pose(&doc, &mut mixer);
+            assert!(
+                max_difference(&now, &previous) < 1e-4,
+                "weight {weight}: a switch jumps by {}",
+                max_difference(&now, &previous)
+            );
+            for _ in 0..40 {
+                mixer.advance(&doc, 0.005);
+                let now = pose(&doc, &mut mixer);
+                assert!(
+                    max_difference(&now, &previous) < 3.0,
+                    "weight {weight}: jump of {}",
+                    max_difference(&now, &previous)
+                );
+                previous = now;
+            }
+        }
+        // Once the newest entry has faded in, only it shows.
+        mixer.advance(&doc, 0.3);
+        let mut raise_only = playing(&doc, RAISE, true);
+        raise_only.set_weight(0, weight);
+        raise_only.seek(0, 0.5);
+        let (got, want) = (pose(&doc, &mut mixer), pose(&doc, &mut raise_only));
+        assert!(max_difference(&got, &want) < 1e-4, "weight {weight}: {:?} vs {:?}", got.bones, want.bones);
+    }
 }
 
 #[test]

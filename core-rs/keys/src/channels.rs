@@ -517,6 +517,11 @@ impl Samples {
         }
     }
 
+    /// Whether the last sampling took every channel (no mask).
+    pub fn took_all(&self) -> bool {
+        self.count.is_none()
+    }
+
     /// The channels of `property` that were sampled last (from `channels`, which must be
     /// what was sampled), in bone order.
     #[inline(always)]
