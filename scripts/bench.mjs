@@ -92,7 +92,8 @@ native(["--write-rig", rigPath]);
 const rigBytes = readFileSync(rigPath);
 rmSync(rigPath, { force: true });
 
-/** The scenario through the wasm API, as a page would drive it (events taken when any). */
+/** The scenario through the wasm API, as a page would drive it: one `step` call per frame
+ * (advance and update), events taken when any. */
 function wasmScenario(rig, instances) {
   const actors = [];
   for (let i = 0; i < instances; i++) {
@@ -100,9 +101,7 @@ function wasmScenario(rig, instances) {
     c.setLayer(0, scenario.layer0[0], true, 0, 1);
     c.setLayer(1, scenario.layer1, true, 0, 1);
     c.setLayerMask(1, [scenario.mask], true);
-    c.advance(((i * 37) % scenario.staggerFrames) * scenario.dt);
-    if (c.eventCount() > 0) c.takeEvents();
-    c.update();
+    if (c.step(((i * 37) % scenario.staggerFrames) * scenario.dt) > 0) c.takeEvents();
     actors.push({ c, frame: (i * 7) % scenario.switchFrames, running: false });
   }
   const [walk, runName] = scenario.layer0;
@@ -116,9 +115,7 @@ function wasmScenario(rig, instances) {
             a.running = !a.running;
             a.c.setLayer(0, a.running ? runName : walk, true, scenario.mix, 1);
           }
-          a.c.advance(scenario.dt);
-          if (a.c.eventCount() > 0) a.c.takeEvents();
-          a.c.update();
+          if (a.c.step(scenario.dt) > 0) a.c.takeEvents();
         }
       }
     },

@@ -371,6 +371,15 @@ impl Character {
         self.instance.update(&self.doc);
     }
 
+    /// A frame in one call: `advance(seconds)`, then `update()`. Returns `eventCount()`:
+    /// the events the step crossed wait in `takeEvents` (a handler that changes layers
+    /// then shows from the next step, as listeners do in Spine's runtimes).
+    pub fn step(&mut self, seconds: f32) -> usize {
+        self.advance(seconds);
+        self.update();
+        self.event_count()
+    }
+
     /// How many events wait in `takeEvents` (check it first to avoid building arrays).
     #[wasm_bindgen(js_name = eventCount)]
     pub fn event_count(&self) -> usize {
