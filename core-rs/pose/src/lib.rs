@@ -305,13 +305,10 @@ pub fn child_world(parent: &Affine, local: &gelenk_model::Transform, inherit: In
             }
             za *= s;
             zc *= s;
-            s = (za * za + zc * zc).sqrt();
-            if inherit == Inherit::NoScale && pa * pd - pb * pc < 0.0 {
-                s = -s;
-            }
-            let r = std::f32::consts::FRAC_PI_2 + zc.atan2(za);
-            let zb = r.cos() * s;
-            let zd = r.sin() * s;
+            // Spine's y axis: (cos r, sin r)·|z| with r a quarter turn from z's angle, which
+            // is z turned a quarter turn, exactly and without atan2, cos and sin. Reflected
+            // parents (NoScale only) flip it.
+            let (zb, zd) = if inherit == Inherit::NoScale && pa * pd - pb * pc < 0.0 { (zc, -za) } else { (-zc, za) };
             let (sin_x, cos_x) = sin_cos_degrees(local.shear_x);
             let (sin_y, cos_y) = sin_cos_degrees(90.0 + local.shear_y);
             let (la, lb) = (cos_x * local.scale_x, cos_y * local.scale_y);

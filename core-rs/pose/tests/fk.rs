@@ -91,6 +91,32 @@ fn reference(bones: &[RandomBone], i: usize) -> [[f64; 3]; 3] {
     }
 }
 
+/// Spine 4.2's rotation and scale of a "noScale" (`reflect`) or "noScaleOrReflection" bone,
+/// in f64, with its atan2, as its runtimes write it: the parent's x axis turned by the
+/// local rotation and normalised, the y axis a quarter turn from it (flipped for a
+/// reflected parent), then the local shear and scale.
+fn spine_no_scale(p: &Affine, l: &gelenk_model::Transform, reflect: bool) -> [f64; 4] {
+    let [pa, pb, pc, pd] = [p.a, p.b, p.c, p.d].map(f64::from);
+    let rad = |deg: f32| f64::from(deg).to_radians();
+    let (cos, sin) = (rad(l.rotation).cos(), rad(l.rotation).sin());
+    let (mut za, mut zc) = (pa * cos + pb * sin, pc * cos + pd * sin);
+    let mut s = za.hypot(zc);
+    if s > 0.00001 {
+        s = 1.0 / s;
+    }
+    za *= s;
+    zc *= s;
+    s = za.hypot(zc);
+    if reflect && pa * pd - pb * pc < 0.0 {
+        s = -s;
+    }
+    let r = std::f64::consts::FRAC_PI_2 + zc.atan2(za);
+    let (zb, zd) = (r.cos() * s, r.sin() * s);
+    let (la, lb) = (rad(l.shear_x).cos() * f64::from(l.scale_x), rad(90.0 + l.shear_y).cos() * f64::from(l.scale_y));
+    let (lc, ld) = (rad(l.shear_x).sin() * f64::from(l.scale_x), rad(90.0 + l.shear_y).sin() * f64::from(l.scale_y));
+    [za * la + zb * lc, za * lb + zb * ld, zc * la + zd * lc, zc * lb + zd * ld]
+}
+
 fn close(a: f32, b: f64, scale: f64) -> bool {
     (f64::from(a) - b).abs() <= 1e-4 * scale.max(1.0)
 }
@@ -151,6 +177,22 @@ proptest! {
             let w = *Instance::new(&doc).world(1).unwrap();
             prop_assert!((w.a.hypot(w.c) - sx).abs() < 1e-4, "{inherit}: x axis length {}", w.a.hypot(w.c));
             prop_assert!((w.b.hypot(w.d) - sy).abs() < 1e-4, "{inherit}: y axis length {}", w.b.hypot(w.d));
+        }
+    }
+
+    #[test]
+    fn no_scale_is_spine_4_2_s_formula(
+        parent in proptest::array::uniform4(-3.0f32..3.0),
+        rotation in -360.0f32..360.0, sx in scale(), sy in scale(), shear_x in -40.0f32..40.0, shear_y in -40.0f32..40.0,
+    ) {
+        let [pa, pb, pc, pd] = parent;
+        let parent = Affine { a: pa, b: pb, c: pc, d: pd, x: 1.0, y: 2.0 };
+        let local = gelenk_model::Transform { x: 3.0, y: -4.0, rotation, scale_x: sx, scale_y: sy, shear_x, shear_y };
+        for (inherit, name) in [(gelenk_model::Inherit::NoScale, "noScale"), (gelenk_model::Inherit::NoScaleOrReflection, "noScaleOrReflection")] {
+            let w = gelenk_pose::child_world(&parent, &local, inherit);
+            let want = spine_no_scale(&parent, &local, inherit == gelenk_model::Inherit::NoScale);
+            let got = [w.a, w.b, w.c, w.d].map(f64::from);
+            prop_assert!(got.iter().zip(want).all(|(g, w)| (g - w).abs() < 1e-4), "{name}: {got:?} vs {want:?}");
         }
     }
 
