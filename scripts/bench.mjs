@@ -139,33 +139,44 @@ function calibrate(run) {
   return Math.max(1, Math.round((100 / Math.max(elapsed, 1e-6)) * n));
 }
 
-/** Median µs per instance-frame, each run about 100 ms (as gelenk-bench times it). */
-function timeWasm(rig, instances) {
-  const s = wasmScenario(rig, instances);
-  s.run(10);
-  const frames = calibrate((n) => s.run(n));
-  const perRun = [];
+/**
+ * Median µs per instance-frame of each instance count, each run about 100 ms (as
+ * gelenk-bench times it). The counts take turns, run by run: a stretch of load on the
+ * shared machine then slows every count alike instead of one of them.
+ */
+function timeWasm(rig, counts) {
+  const scenarios = counts.map((instances) => {
+    const s = wasmScenario(rig, instances);
+    s.run(10);
+    return { s, instances, frames: calibrate((n) => s.run(n)), perRun: [] };
+  });
   for (let r = 0; r < RUNS; r++) {
-    const start = performance.now();
-    s.run(frames);
-    perRun.push(((performance.now() - start) * 1000) / (instances * frames));
+    for (const t of scenarios) {
+      const start = performance.now();
+      t.s.run(t.frames);
+      t.perRun.push(((performance.now() - start) * 1000) / (t.instances * t.frames));
+    }
   }
-  s.free();
-  return median(perRun);
+  for (const t of scenarios) t.s.free();
+  return scenarios.map((t) => ({ instances: t.instances, us: median(t.perRun) }));
 }
 
 step("timing the production-rig scenario in wasm (Node)");
 const rig = core.wasm.Project.load(rigBytes);
-const wasmResults = report.results.map((r) => ({ instances: r.instances, us: timeWasm(rig, r.instances) }));
+const wasmResults = timeWasm(
+  rig,
+  report.results.map((r) => r.instances),
+);
 rig.free();
 
 const { bones, slots } = report.rig;
 const label = (where, n) =>
   `mixer + pose, production rig (${bones} bones, 2 layers, crossfade), ${where}, ${n} instance${n === 1 ? "" : "s"}`;
 const note = `per instance-frame, median of ${RUNS}`;
+const wasmNote = `${note}, the counts run in turn`;
 const us = (v) => `${v.toFixed(2)} µs`;
 for (const r of report.results) rows.push([label("native", r.instances), us(r.usPerInstanceFrame), note]);
-for (const r of wasmResults) rows.push([label("wasm in Node", r.instances), us(r.us), note]);
+for (const r of wasmResults) rows.push([label("wasm in Node", r.instances), us(r.us), wasmNote]);
 const at100 = (list, key) => list.find((r) => r.instances === 100)?.[key];
 const nativeAt100 = at100(report.results, "usPerInstanceFrame");
 const wasmAt100 = at100(wasmResults, "us");
