@@ -106,6 +106,25 @@ export function ensureSystemPackages() {
 }
 
 /**
+ * How wasm-opt optimises the core: for size, but a function with one caller is inlined
+ * only when tiny. Inlined, the mixer's crossfade loop sat in a function so large that V8
+ * kept its variables on the stack (the frame ran 4 % slower); the download is smaller
+ * too. Then the features rustc enables by default for wasm32, and SIMD (wasmEnv), which
+ * wasm-opt must accept.
+ */
+const wasmOptions = [
+  "--one-caller-inline-max-function-size=20",
+  "-Oz",
+  "--enable-bulk-memory",
+  "--enable-mutable-globals",
+  "--enable-nontrapping-float-to-int",
+  "--enable-sign-ext",
+  "--enable-reference-types",
+  "--enable-multivalue",
+  "--enable-simd",
+];
+
+/**
  * Builds the wasm flavors into web/core/dist/wasm/<flavor>/ (optimized with wasm-opt).
  * `GELENK_WASM_FLAVORS=webgpu,webgl` builds only those (a quicker loop while developing).
  */
@@ -122,22 +141,11 @@ export function buildWasm() {
     const built = join(cargoTarget, wasmTriple, "release", "gelenk_wasm.wasm");
     // wasm-opt takes most of the time: skip both steps when cargo's output is unchanged.
     const stamp = join(out, "source.sha256");
-    const hash = createHash("sha256").update(readFileSync(built)).digest("hex");
+    const hash = createHash("sha256").update(readFileSync(built)).update(wasmOptions.join(" ")).digest("hex");
     if (existsSync(stamp) && readFileSync(stamp, "utf8") === hash) continue;
     run("wasm-bindgen", ["--target", "web", "--out-dir", out, "--out-name", "gelenk", built]);
     const wasm = join(out, "gelenk_bg.wasm");
-    // The features rustc enables by default for wasm32, and SIMD (wasmEnv); wasm-opt must
-    // accept them.
-    const features = [
-      "--enable-bulk-memory",
-      "--enable-mutable-globals",
-      "--enable-nontrapping-float-to-int",
-      "--enable-sign-ext",
-      "--enable-reference-types",
-      "--enable-multivalue",
-      "--enable-simd",
-    ];
-    run("wasm-opt", ["-Oz", ...features, wasm, "-o", wasm]);
+    run("wasm-opt", [...wasmOptions, wasm, "-o", wasm]);
     writeFileSync(stamp, hash);
   }
 }
